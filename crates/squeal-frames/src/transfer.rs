@@ -1,6 +1,7 @@
 //! Rigid transfer of point motions between two points of one rigid body.
 
-use num_complex::Complex64;
+use std::iter::Sum;
+use std::ops::Mul;
 
 /// A 6×6 matrix over the point DOFs `ux uy uz rx ry rz`.
 pub type Mat6<T> = [[T; 6]; 6];
@@ -21,28 +22,25 @@ pub fn rigid_transfer(r: [f64; 3]) -> Mat6<f64> {
     t
 }
 
-/// `S_k Y S_lᵀ` for two real N×6 selectors and a complex 6×6 matrix.
+/// `S_k Y S_lᵀ` for two real N×6 selectors and a 6×6 matrix, complex (a mobility) or real
+/// (a receptance's instantaneous part in the time domain).
 ///
 /// This is the transfer of a mobility (or receptance) matrix from the reference point to
 /// the DOFs described by the selectors; with `S_k = S_l` it keeps symmetry and passivity.
-pub fn congruence<const N: usize>(
+/// `Y S_lᵀ` is formed first, then `S_k (Y S_lᵀ)`, each entry summed over the six point DOFs
+/// in order.
+pub fn congruence<T, const N: usize>(
     sk: &[[f64; 6]; N],
-    y: &Mat6<Complex64>,
+    y: &Mat6<T>,
     sl: &[[f64; 6]; N],
-) -> [[Complex64; N]; N] {
-    let mut ysl = [[Complex64::new(0.0, 0.0); N]; 6];
-    for i in 0..6 {
-        for (j, s) in sl.iter().enumerate() {
-            ysl[i][j] = (0..6).map(|m| y[i][m] * s[m]).sum();
-        }
-    }
-    let mut out = [[Complex64::new(0.0, 0.0); N]; N];
-    for (i, s) in sk.iter().enumerate() {
-        for j in 0..N {
-            out[i][j] = (0..6).map(|m| ysl[m][j] * s[m]).sum();
-        }
-    }
-    out
+) -> [[T; N]; N]
+where
+    T: Copy + Mul<f64, Output = T> + Sum,
+{
+    let ysl: [[T; N]; 6] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| (0..6).map(|m| y[i][m] * sl[j][m]).sum())
+    });
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..6).map(|m| ysl[m][j] * sk[i][m]).sum()))
 }
 
 #[cfg(test)]
@@ -80,6 +78,31 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn real_congruence_is_the_complex_one_of_a_real_matrix(
+            y in prop::array::uniform6(prop::array::uniform6(-1.0f64..1.0)),
+            r in prop::array::uniform3(-0.1f64..0.1),
+            angle in -1.5f64..1.5,
+        ) {
+            let sk = crate::ContactPoint::new(r, angle).selector();
+            let sl = crate::ContactPoint::new([r[1], r[2], r[0]], -angle).selector();
+            let yc = y.map(|row| row.map(|v| num_complex::Complex64::new(v, 0.0)));
+            let real = congruence(&sk, &y, &sl);
+            let complex = congruence(&sk, &yc, &sl);
+            for i in 0..4 {
+                for j in 0..4 {
+                    // S_k Y S_lᵀ entry by entry, as a double sum in the other order.
+                    let direct: f64 = (0..6)
+                        .flat_map(|a| (0..6).map(move |b| (a, b)))
+                        .map(|(a, b)| sk[i][a] * y[a][b] * sl[j][b])
+                        .sum();
+                    prop_assert!((real[i][j] - direct).abs() < 1e-12);
+                    prop_assert!((real[i][j] - complex[i][j].re).abs() < 1e-15);
+                    prop_assert!(complex[i][j].im.abs() < 1e-300);
+                }
+            }
+        }
+
         #[test]
         fn transfers_compose(r1 in prop::array::uniform3(-1.0f64..1.0), r2 in prop::array::uniform3(-1.0f64..1.0)) {
             let sum = [r1[0] + r2[0], r1[1] + r2[1], r1[2] + r2[2]];

@@ -1,10 +1,16 @@
-//! One Monte-Carlo case, resolved to SI: contact laws linearised, wheel shapes transferred
-//! to the contact points, rail mobility ready, so that G(ω) costs one small assembly.
+//! One Monte-Carlo case, resolved to SI: contact laws built and linearised, wheel shapes
+//! transferred to the contact points, contact selectors stacked, rail mobility ready, so that
+//! G(ω) costs one small assembly. [`CaseModel`] is the one hand-off from a drawn case to any
+//! analysis: the frequency-domain loop here and the time domain (`squeal-time`) read
+//! everything of the case from it.
 
 use crate::error::{LoopError, Result};
-use crate::open_loop::{ContactLaw, ContactMatrix, DOFS_PER_CONTACT, LoopMatrices, assemble};
+use crate::open_loop::{
+    ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
+};
 use contact_fastsim::{
-    ContactGeometry, ContactMaterial, Creepage, FastsimParams, FrictionModel, Linearisation,
+    ContactGeometry, ContactLaw, ContactMaterial, Creepage, FastsimParams, FrictionModel,
+    Linearisation,
 };
 use num_complex::Complex64 as C;
 use squeal_frames::{ContactPoint, congruence};
@@ -52,32 +58,42 @@ pub fn total_mobility([w, r, c]: &[ContactMatrix; 3]) -> ContactMatrix {
     y
 }
 
-/// A linearised, active contact.
+/// An active contact: its nonlinear law and the law's linearisation at the steady state.
 #[derive(Debug, Clone)]
 pub struct ActiveContact {
     /// Index of the contact in the scenario.
     pub index: usize,
     /// Geometry of the point.
     pub point: ContactPoint,
+    /// Hertz and FASTSIM with the friction law (built once per case).
+    pub law: ContactLaw<FrictionModel>,
     /// The steady state and K, H.
     pub linearisation: Linearisation,
 }
 
-/// The model of one case at any frequency.
+/// The stacked contact selectors S over the loop DOFs: rows `4k..4k+4` are active contact
+/// k's [`ContactPoint::selector`], rows past the active contacts are zero.
+pub type StackedSelectors = [[f64; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
+
+/// The model of one case: its drawn input, the wheel at the contacts, the contact laws and
+/// the rail; everything an analysis of the case needs.
 pub struct CaseModel<'a> {
+    input: &'a CaseInput,
+    wheel_model: &'a WheelModel,
     active: Vec<ActiveContact>,
     dropped: Vec<usize>,
-    laws: Vec<ContactLaw>,
+    linearised: Vec<LinearisedContact>,
     wheel: ContactModes,
-    rail: Option<(&'a RailMobilityTable, [[f64; 6]; 8])>,
+    selectors: StackedSelectors,
+    rail: Option<&'a RailMobilityTable>,
 }
 
 impl<'a> CaseModel<'a> {
-    /// Linearises the contacts (dropping those loaded below `min_normal_force_n`) and
-    /// prepares the wheel and rail.
+    /// Builds and linearises the contact laws (dropping the contacts loaded below
+    /// `min_normal_force_n`) and prepares the wheel and rail.
     pub fn new(
-        input: &CaseInput,
-        wheel: &WheelModel,
+        input: &'a CaseInput,
+        wheel: &'a WheelModel,
         rail: Option<&'a RailMobilityTable>,
         min_normal_force_n: f64,
     ) -> Result<Self> {
@@ -93,7 +109,7 @@ impl<'a> CaseModel<'a> {
                 path: path.clone(),
                 cause,
             };
-            let law = contact_fastsim::ContactLaw::new(
+            let law = ContactLaw::new(
                 &c.geometry,
                 input.material,
                 c.normal_force_n,
@@ -107,6 +123,7 @@ impl<'a> CaseModel<'a> {
             active.push(ActiveContact {
                 index,
                 point: c.point,
+                law,
                 linearisation,
             });
         }
@@ -117,31 +134,46 @@ impl<'a> CaseModel<'a> {
             ));
         }
         let points: Vec<ContactPoint> = active.iter().map(|a| a.point).collect();
-        let wheel = ContactModes::new(wheel, &points)
+        let wheel_modes = ContactModes::new(wheel, &points)
             .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
-        let rail = rail.map(|table| {
-            let mut s = [[0.0; 6]; 8];
-            for (k, p) in points.iter().enumerate() {
-                for (r, row) in p.selector().iter().enumerate() {
-                    s[DOFS_PER_CONTACT * k + r] = *row;
-                }
+        let mut selectors = [[0.0; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
+        for (k, p) in points.iter().enumerate() {
+            for (r, row) in p.selector().iter().enumerate() {
+                selectors[DOFS_PER_CONTACT * k + r] = *row;
             }
-            (table, s)
-        });
-        let laws = active
+        }
+        let linearised = active
             .iter()
-            .map(|a| ContactLaw {
+            .map(|a| LinearisedContact {
                 k: a.linearisation.k,
                 h: a.linearisation.h,
             })
             .collect();
         Ok(Self {
+            input,
+            wheel_model: wheel,
             active,
             dropped,
-            laws,
-            wheel,
+            linearised,
+            wheel: wheel_modes,
+            selectors,
             rail,
         })
+    }
+
+    /// The drawn input the case was made from.
+    pub fn input(&self) -> &'a CaseInput {
+        self.input
+    }
+
+    /// The wheel's modal model (shapes at point 0).
+    pub fn wheel_model(&self) -> &'a WheelModel {
+        self.wheel_model
+    }
+
+    /// The stacked contact selectors of the active contacts.
+    pub fn selectors(&self) -> &StackedSelectors {
+        &self.selectors
     }
 
     /// The linearised contacts.
@@ -168,11 +200,11 @@ impl<'a> CaseModel<'a> {
             .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
         let rail = match &self.rail {
             None => zero,
-            Some((table, s)) => {
+            Some(table) => {
                 let y0 = table
                     .eval(omega)
                     .map_err(|e| crate::error::invalid("track", e.to_string()))?;
-                congruence(s, &y0, s)
+                congruence(&self.selectors, &y0, &self.selectors)
             }
         };
         let mut contact = zero;
@@ -190,12 +222,12 @@ impl<'a> CaseModel<'a> {
 
     /// B, E and G at ω (rad/s); `None` at an exactly singular normal block.
     pub fn open_loop(&self, omega: f64) -> Result<Option<LoopMatrices>> {
-        Ok(assemble(&self.mobility(omega)?, &self.laws))
+        Ok(assemble(&self.mobility(omega)?, &self.linearised))
     }
 
-    /// The contact laws in loop order.
-    pub fn laws(&self) -> &[ContactLaw] {
-        &self.laws
+    /// The linearised contact laws in loop order.
+    pub fn linearised_laws(&self) -> &[LinearisedContact] {
+        &self.linearised
     }
 
     /// Whether the rail is rigid.

@@ -120,7 +120,7 @@ pub fn closed_loop_poles(case: &CaseModel) -> Result<Vec<ClosedLoopPole>> {
     }
     let m = modal(case);
     let kh = hertz(case);
-    let laws = case.laws();
+    let laws = case.linearised_laws();
     let n = m.omega.len();
     let nc = laws.len();
     // Φ_tᵀ K Φ_t, Φ_nᵀ K_H Φ_n and Φ_tᵀ H K_H Φ_n.

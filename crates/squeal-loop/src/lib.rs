@@ -55,7 +55,9 @@ mod open_loop;
 pub mod scenario;
 
 pub use analysis::{AnalysisParams, CaseAnalysis, ModeParticipation, UnstableFrequency, analyse};
-pub use case_model::{ActiveContact, CaseInput, CaseModel, ContactInput, total_mobility};
+pub use case_model::{
+    ActiveContact, CaseInput, CaseModel, ContactInput, StackedSelectors, total_mobility,
+};
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
 pub use crossings::{Crossing, Pole, SweepOutcome, SweepParams, loci, sweep};
 pub use damping_design::{
@@ -68,4 +70,6 @@ pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,
     mode_occurrence, tone_occurrence,
 };
-pub use open_loop::{ContactLaw, ContactMatrix, LoopMatrices, MAX_CONTACTS, assemble};
+pub use open_loop::{
+    ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
+};

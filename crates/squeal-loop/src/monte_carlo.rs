@@ -57,7 +57,7 @@ impl<'s> Study<'s> {
     }
 
     /// The model of a resolved case.
-    pub fn model(&self, input: &CaseInput) -> Result<CaseModel<'_>> {
+    pub fn model<'a>(&'a self, input: &'a CaseInput) -> Result<CaseModel<'a>> {
         CaseModel::new(
             input,
             &self.scenario.wheel,

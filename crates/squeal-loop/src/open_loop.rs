@@ -31,7 +31,7 @@ const ZERO: C = C::new(0.0, 0.0);
 
 /// The linearised contact law of one contact in the loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactLaw {
+pub struct LinearisedContact {
     /// K = dF_t/dV^s_t, rows and columns (x, y, spin).
     pub k: [[f64; 3]; 3],
     /// H = dF_t/dF_3.
@@ -53,7 +53,7 @@ pub struct LoopMatrices {
 
 /// Assembles B, E and G from the total mobility `y` and the contact laws. Returns `None` if
 /// the normal block is singular (an undamped normal resonance at exactly this frequency).
-pub fn assemble(y: &ContactMatrix, laws: &[ContactLaw]) -> Option<LoopMatrices> {
+pub fn assemble(y: &ContactMatrix, laws: &[LinearisedContact]) -> Option<LoopMatrices> {
     let nc = laws.len();
     debug_assert!((1..=MAX_CONTACTS).contains(&nc));
     let nt = 3 * nc;
@@ -130,7 +130,7 @@ mod tests {
             }
         }
         let laws = [
-            ContactLaw {
+            LinearisedContact {
                 k: [
                     [next(), next(), next()],
                     [next(), next(), next()],
@@ -138,7 +138,7 @@ mod tests {
                 ],
                 h: [next(), next(), next()],
             },
-            ContactLaw {
+            LinearisedContact {
                 k: [
                     [next(), next(), next()],
                     [next(), next(), next()],

@@ -94,7 +94,7 @@ pub fn closed_loop_pole(
         for (k, a) in model.active().iter().enumerate() {
             y[4 * k + 2][4 * k + 2] += s / a.linearisation.state.hertz.stiffness_n_per_m;
         }
-        let g = squeal_loop::assemble(&y, model.laws()).unwrap();
+        let g = squeal_loop::assemble(&y, model.linearised_laws()).unwrap();
         let n = 3 * g.contacts;
         let mut work = g.g;
         let mut lam = [C::new(0.0, 0.0); 6];
