@@ -58,7 +58,7 @@ fn bench(c: &mut Criterion) {
     let td = TimeDomain::new(&s, params).unwrap();
     g.bench_function("0.5 s, 60 modes, 2 contacts, continuous track", |b| {
         b.iter(|| {
-            td.simulate(black_box(&model), &input, &mut |_, _| {})
+            td.simulate(black_box(&model), &mut |_, _| {})
                 .unwrap()
         })
     });
@@ -81,7 +81,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("0.5 s, 18 m curve inner case 0, all 473 modes", |b| {
         b.iter(|| {
             full_td
-                .simulate(black_box(&full_model), &full_input, &mut |_, _| {})
+                .simulate(black_box(&full_model), &mut |_, _| {})
                 .unwrap()
         })
     });

@@ -45,10 +45,11 @@ pub struct ContactForce {
     pub creepage: [f64; 3],
 }
 
-/// A contact ready for the time domain.
+/// A contact ready for the time domain: the case's law (built once in
+/// `squeal_loop::CaseModel`) and its linearisation.
 #[derive(Debug, Clone)]
-pub(crate) struct TimeContact {
-    law: contact_fastsim::ContactLaw<FrictionModel>,
+pub(crate) struct TimeContact<'a> {
+    law: &'a contact_fastsim::ContactLaw<FrictionModel>,
     model: ContactModel,
     pub index: usize,
     pub n0: f64,
@@ -61,9 +62,9 @@ pub(crate) struct TimeContact {
     speed: f64,
 }
 
-impl TimeContact {
+impl<'a> TimeContact<'a> {
     pub fn new(
-        law: contact_fastsim::ContactLaw<FrictionModel>,
+        law: &'a contact_fastsim::ContactLaw<FrictionModel>,
         linearisation: &Linearisation,
         creep0: Creepage,
         index: usize,
@@ -162,7 +163,7 @@ mod tests {
     use super::*;
     use contact_fastsim::*;
 
-    fn contact(model: ContactModel) -> TimeContact {
+    fn tread_law() -> ContactLaw<FrictionModel> {
         let material = ContactMaterial::same(&ElasticMaterial::STEEL).unwrap();
         let geometry = ContactGeometry::Radii(PrincipalRadii {
             wheel_rolling_m: 0.34,
@@ -175,14 +176,17 @@ mod tests {
             lambda: 0.8,
             kappa: 0.05,
         });
-        let law = ContactLaw::new(
+        ContactLaw::new(
             &geometry,
             material,
             21e3,
             friction,
             FastsimParams::default(),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    fn contact(law: &ContactLaw<FrictionModel>, model: ContactModel) -> TimeContact<'_> {
         let creep = Creepage {
             x: 0.0048,
             y: -0.054,
@@ -197,7 +201,8 @@ mod tests {
     #[allow(clippy::float_cmp)]
     fn steady_state_reproduces_the_linearisation_point() {
         for model in [ContactModel::Nonlinear, ContactModel::Linearised] {
-            let c = contact(model);
+            let law = tread_law();
+            let c = contact(&law, model);
             let (n, k) = c.normal(0.0);
             assert_eq!(n, c.n0);
             assert_eq!(k, c.k_hertz);
@@ -209,7 +214,8 @@ mod tests {
 
     #[test]
     fn hertz_law_and_its_energy() {
-        let c = contact(ContactModel::Nonlinear);
+        let law = tread_law();
+        let c = contact(&law, ContactModel::Nonlinear);
         // N ∝ δ^{3/2}: doubling the approach multiplies the load by 2^{3/2}.
         let (n2, _) = c.normal(c.delta0);
         assert!((n2 / c.n0 - 2f64.powf(1.5)).abs() < 1e-12);
@@ -230,8 +236,9 @@ mod tests {
 
     #[test]
     fn linearised_law_is_the_tangent_of_the_nonlinear_one() {
-        let nl = contact(ContactModel::Nonlinear);
-        let li = contact(ContactModel::Linearised);
+        let law = tread_law();
+        let nl = contact(&law, ContactModel::Nonlinear);
+        let li = contact(&law, ContactModel::Linearised);
         // A small state: the two laws agree to second order. Steps 1e-4 of the creep
         // velocity V0 γ and of δ₀: the quadratic remainder is ~1e-8 of μN relative.
         let dv = [2.5 * 0.054 * 1e-4, -2.5 * 0.054 * 1e-4, 2.5 * 0.15 * 1e-4];

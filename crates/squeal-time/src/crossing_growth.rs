@@ -1,7 +1,7 @@
 //! Which of the frequency-domain model's possible squeal frequencies grow in the time domain.
 //!
 //! Two measures per open-loop crossing (`squeal_loop::analyse`), both between the start
-//! (the first 20 ms, [`crate::simulation::INITIAL_WINDOW_S`]) and the analysis window at the
+//! (the first 20 ms, [`crate::stepper::INITIAL_WINDOW_S`]) and the analysis window at the
 //! end:
 //!
 //! - **band**: the mean square of the axial plus radial wheel velocity at point 0 in the
@@ -24,7 +24,7 @@
 //! or the harmonics of another tone stays below the floor. Mean squares are per unit time,
 //! so windows of different lengths compare.
 
-use crate::history::Simulation;
+use crate::simulation::Simulation;
 use serde::Serialize;
 use squeal_loop::UnstableFrequency;
 

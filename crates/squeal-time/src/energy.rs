@@ -9,7 +9,7 @@
 //! damping and carried into the rail. The integrals are trapezoidal sums over the recorded
 //! samples (error O(Δt²) of the integrand's curvature).
 
-use crate::history::Simulation;
+use crate::simulation::Simulation;
 use serde::Serialize;
 
 /// Energies over `[start_s, end_s]`, J.

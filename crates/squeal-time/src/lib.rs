@@ -62,7 +62,7 @@
 //! let case = study.model(&input)?;
 //! let params = SimulationParams { duration_s: 0.1, ..SimulationParams::default() };
 //! let td = TimeDomain::new(&scenario, params)?;
-//! let sim = td.simulate(&case, &input, &mut |_, _| {})?;
+//! let sim = td.simulate(&case, &mut |_, _| {})?;
 //! // The steady state is an exact equilibrium: with the small perturbation the normal
 //! // load stays at N0 = 20 kN to within a fraction of a per cent.
 //! let n0 = sim.contacts[0].normal_force_n;
@@ -77,16 +77,18 @@
 mod a_weighting;
 mod contact;
 mod crossing_growth;
+mod dense;
 mod energy;
 mod error;
 mod fft;
-mod history;
 mod modal_step;
 mod radiation;
 mod rail_model;
 mod report;
 mod simulation;
 mod spectrum;
+mod stepper;
+mod time_domain;
 mod vector_fitting;
 
 pub use a_weighting::a_weighting_db;
@@ -94,7 +96,7 @@ pub use contact::{ContactForce, ContactModel};
 pub use crossing_growth::{CrossingGrowth, GrowthParams};
 pub use energy::EnergyBalance;
 pub use error::{Result, TimeError};
-pub use history::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
+pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
 pub use modal_step::ModalStep;
 pub use radiation::{
     ModeSound, POWER_REFERENCE_W, PRESSURE_REFERENCE_PA, RadiationParams, Sound, SoundLine,
@@ -102,7 +104,7 @@ pub use radiation::{
 };
 pub use rail_model::{PASSIVITY_TOLERANCE, RailFitParams, RailFitReport, RailModel};
 pub use report::{CaseReport, ReportParams, SoundSummary};
-pub use simulation::{SimulationParams, TimeDomain};
+pub use time_domain::{SimulationParams, TimeDomain};
 pub use spectrum::{
     Spectrogram, SpectrogramParams, Spectrum, Tone, VELOCITY_REFERENCE_M_S, write_spectra_csv,
 };

@@ -49,7 +49,7 @@
 
 use crate::a_weighting::a_weighting_db;
 use crate::error::{Result, check_range, invalid};
-use crate::history::Simulation;
+use crate::simulation::Simulation;
 use crate::spectrum::Spectrum;
 use serde::Serialize;
 use std::f64::consts::PI;

@@ -6,7 +6,7 @@
 use crate::crossing_growth::{CrossingGrowth, GrowthParams};
 use crate::energy::EnergyBalance;
 use crate::error::Result;
-use crate::history::{Simulation, SolverStats, SteadyContact};
+use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::radiation::{ModeSound, RadiationParams};
 use crate::rail_model::RailFitReport;
 use crate::spectrum::Tone;

@@ -14,7 +14,7 @@
 //! for the Hann window), its RMS amplitude is the square root of the main-lobe sum.
 
 use crate::fft::{fft_in_place, next_power_of_two};
-use crate::history::Simulation;
+use crate::simulation::Simulation;
 use num_complex::Complex64 as C;
 use serde::Serialize;
 use std::f64::consts::PI;

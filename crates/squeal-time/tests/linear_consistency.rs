@@ -67,7 +67,7 @@ fn single_mode_grows_and_decays_at_the_closed_loop_rate() {
         let poles = squeal_loop::closed_loop_poles(&model).unwrap();
         assert_eq!(poles.len(), 1);
         let td = TimeDomain::new(&s, linear(0.3)).unwrap();
-        let sim = td.simulate(&model, &input, &mut |_, _| {}).unwrap();
+        let sim = td.simulate(&model, &mut |_, _| {}).unwrap();
         let (t, x) = series(&sim, |s| s.contacts[0].wheel_velocity[1]);
         let (sigma, f) = growth_and_frequency(&t, &x, 0.01, 0.3);
         assert_close("growth rate", sigma, poles[0].growth_rate_per_s, 0.02);
@@ -115,7 +115,7 @@ fn two_contacts_three_modes_follow_the_dominant_closed_loop_pole() {
             "{poles:?}"
         );
         let td = TimeDomain::new(&s, linear(duration)).unwrap();
-        let sim = td.simulate(&model, &input, &mut |_, _| {}).unwrap();
+        let sim = td.simulate(&model, &mut |_, _| {}).unwrap();
         let (t, x) = series(&sim, |s| s.contacts[0].wheel_velocity[1]);
         let (sigma, f) = growth_and_frequency(&t, &x, duration - window, duration);
         assert_close("growth rate", sigma, p.growth_rate_per_s, 0.02);
@@ -159,7 +159,7 @@ fn elastic_rail_follows_the_closed_loop_pole_of_the_fitted_rail() {
     let a = squeal_loop::analyse(&model, 100.0, 5000.0, &s.analysis).unwrap();
     let start = C::new(0.0, 2.0 * PI * a.unstable[0].frequency_hz);
     let pole = closed_loop_pole(&model, td.rail(), start);
-    let sim = td.simulate(&model, &input, &mut |_, _| {}).unwrap();
+    let sim = td.simulate(&model, &mut |_, _| {}).unwrap();
     let (t, x) = series(&sim, |s| s.contacts[0].wheel_velocity[1]);
     let (sigma, f) = growth_and_frequency(&t, &x, 0.15, 0.3);
     assert_close("growth rate", sigma, pole.re, 0.02);

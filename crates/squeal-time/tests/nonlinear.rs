@@ -36,7 +36,7 @@ fn run(s: &Scenario, params: SimulationParams) -> Simulation {
     let model = study.model(&input).unwrap();
     TimeDomain::new(s, params)
         .unwrap()
-        .simulate(&model, &input, &mut |_, _| {})
+        .simulate(&model, &mut |_, _| {})
         .unwrap()
 }
 

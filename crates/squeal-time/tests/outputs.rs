@@ -56,7 +56,7 @@ fn limit_cycle() -> (Scenario, Simulation) {
         },
     )
     .unwrap()
-    .simulate(&model, &input, &mut |_, _| {})
+    .simulate(&model, &mut |_, _| {})
     .unwrap();
     (s, sim)
 }
@@ -248,7 +248,7 @@ fn limit_cycle_short(s: &Scenario) -> Simulation {
         },
     )
     .unwrap()
-    .simulate(&model, &input, &mut |_, _| {})
+    .simulate(&model, &mut |_, _| {})
     .unwrap()
 }
 
