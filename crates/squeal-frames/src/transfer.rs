@@ -37,9 +37,8 @@ pub fn congruence<T, const N: usize>(
 where
     T: Copy + Mul<f64, Output = T> + Sum,
 {
-    let ysl: [[T; N]; 6] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| (0..6).map(|m| y[i][m] * sl[j][m]).sum())
-    });
+    let ysl: [[T; N]; 6] =
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..6).map(|m| y[i][m] * sl[j][m]).sum()));
     std::array::from_fn(|i| std::array::from_fn(|j| (0..6).map(|m| ysl[m][j] * sk[i][m]).sum()))
 }
 

@@ -57,10 +57,7 @@ fn bench(c: &mut Criterion) {
     });
     let td = TimeDomain::new(&s, params).unwrap();
     g.bench_function("0.5 s, 60 modes, 2 contacts, continuous track", |b| {
-        b.iter(|| {
-            td.simulate(black_box(&model), &mut |_, _| {})
-                .unwrap()
-        })
+        b.iter(|| td.simulate(black_box(&model), &mut |_, _| {}).unwrap())
     });
     // The case: the 18 m curve inner wheel as the built-in scenario has it (all 473
     // fixture modes, two contacts, continuous track), case 0 of the sweep, which squeals into

@@ -81,7 +81,10 @@ mod tests {
         for i in 0..5 {
             for j in 0..5 {
                 let p = dot(&inv[i][..5], &a.map(|row| row[j])[..5]);
-                assert!((p - f64::from(u8::from(i == j))).abs() < 1e-14, "({i}, {j}) {p}");
+                assert!(
+                    (p - f64::from(u8::from(i == j))).abs() < 1e-14,
+                    "({i}, {j}) {p}"
+                );
             }
         }
         // Singular: the second row twice the first; the elimination is exact in integers.

@@ -96,7 +96,6 @@ pub use contact::{ContactForce, ContactModel};
 pub use crossing_growth::{CrossingGrowth, GrowthParams};
 pub use energy::EnergyBalance;
 pub use error::{Result, TimeError};
-pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
 pub use modal_step::ModalStep;
 pub use radiation::{
     ModeSound, POWER_REFERENCE_W, PRESSURE_REFERENCE_PA, RadiationParams, Sound, SoundLine,
@@ -104,7 +103,8 @@ pub use radiation::{
 };
 pub use rail_model::{PASSIVITY_TOLERANCE, RailFitParams, RailFitReport, RailModel};
 pub use report::{CaseReport, ReportParams, SoundSummary};
-pub use time_domain::{SimulationParams, TimeDomain};
+pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
 pub use spectrum::{
     Spectrogram, SpectrogramParams, Spectrum, Tone, VELOCITY_REFERENCE_M_S, write_spectra_csv,
 };
+pub use time_domain::{SimulationParams, TimeDomain};

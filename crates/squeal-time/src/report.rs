@@ -6,9 +6,9 @@
 use crate::crossing_growth::{CrossingGrowth, GrowthParams};
 use crate::energy::EnergyBalance;
 use crate::error::Result;
-use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::radiation::{ModeSound, RadiationParams};
 use crate::rail_model::RailFitReport;
+use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::spectrum::Tone;
 use serde::Serialize;
 use squeal_loop::UnstableFrequency;

@@ -183,9 +183,7 @@ pub fn run(args: &Args) -> Result<()> {
         let analysis = analyse(&model, f.min, f.max, &scenario.analysis)?;
         let base = (k * td.steps()) as u64;
         let sim = td
-            .simulate(&model, &mut |done, _| {
-                bar.set_position(base + done as u64)
-            })
+            .simulate(&model, &mut |done, _| bar.set_position(base + done as u64))
             .with_context(|| format!("{label}: simulating"))?;
         let report = sim.report(&analysis.unstable, &report_params)?;
         let dir = args.input.out.join(&label);

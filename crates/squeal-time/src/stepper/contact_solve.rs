@@ -1,0 +1,252 @@
+//! The contact solve of one step: Newton iterations on the end-of-step contact force with
+//! backtracking on the scaled residual and refreshes of the contact Jacobian.
+
+use super::{FD_STEP, MAX_REFRESHES, Prediction, Stepper};
+use crate::contact::TimeContact;
+use crate::dense::{Mat8, ND, add_mul, dot, invert};
+use crate::error::{Result, TimeError, invalid};
+use crate::simulation::ContactSample;
+
+/// The contact solve at one trial force g.
+struct Iterate {
+    /// R(g) = F(Δu, Δv) − F₀ − g.
+    residual: [f64; ND],
+    /// The contacts' forces and creepages at g.
+    contacts: [ContactSample; 2],
+    /// Δu, Δv at g.
+    du: [f64; ND],
+    dv: [f64; ND],
+}
+
+impl Stepper<'_> {
+    /// Contact solve: the end-of-step force f of `f = F(Δu* + C_u f, Δv* + C_v f) − F₀` by
+    /// Newton iterations from the linear extrapolation of the last two forces, each step
+    /// backtracked on the scaled residual (FASTSIM's slope jumps between adhesion and slip
+    /// can make a full step overshoot), the Newton matrix refreshed from the actual contact
+    /// Jacobian when an iteration contracts by less than 4.
+    pub(super) fn solve_contacts(&mut self, pred: &Prediction, t: f64) -> Result<[f64; ND]> {
+        let nd = self.nd;
+        let mut g = [0.0; ND];
+        for i in 0..nd {
+            g[i] = 2.0 * self.f[i] - self.f_prev[i];
+        }
+        let mut refreshes = 0;
+        let mut it = self.iterate(pred, &g, t)?;
+        let mut iterations = 1;
+        loop {
+            let mut step = [0.0; ND];
+            for i in 0..nd {
+                step[i] = dot(&self.newton[i][..nd], &it.residual[..nd]);
+            }
+            let correction = self.relative(&step);
+            if correction <= self.tolerance {
+                for i in 0..nd {
+                    g[i] += step[i];
+                }
+                break;
+            }
+            if iterations >= self.max_iterations {
+                return Err(TimeError::NoConvergence {
+                    time_s: t,
+                    iterations,
+                    correction,
+                    tolerance: self.tolerance,
+                });
+            }
+            let norm = self.relative(&it.residual);
+            let (g_try, next) = self.backtrack(pred, &g, &step, norm, t, &mut iterations)?;
+            let slow = self.relative(&next.residual) > 0.25 * norm;
+            g = g_try;
+            it = next;
+            if slow && refreshes < MAX_REFRESHES {
+                let (ju, jv) = jacobian(&self.contacts, &it.du, &it.dv, &it.contacts, t)?;
+                self.newton = self.newton_matrix(&ju, &jv)?;
+                self.stats.jacobian_updates += 1;
+                refreshes += 1;
+            }
+        }
+        self.details = it.contacts;
+        self.stats.iterations += iterations;
+        self.stats.max_iterations = self.stats.max_iterations.max(iterations);
+        for (k, d) in self.details[..self.contacts.len()].iter().enumerate() {
+            if d.normal_n <= 0.0 {
+                self.stats.steps_without_contact[k] += 1;
+            }
+        }
+        Ok(g)
+    }
+
+    /// Backtracking along the Newton step: halves it until the scaled residual decreases
+    /// sufficiently (Armijo factor 1e-4) or the step is below 1/64.
+    fn backtrack(
+        &self,
+        pred: &Prediction,
+        g: &[f64; ND],
+        step: &[f64; ND],
+        norm: f64,
+        t: f64,
+        iterations: &mut usize,
+    ) -> Result<([f64; ND], Iterate)> {
+        let mut alpha = 1.0;
+        loop {
+            let mut g_try = *g;
+            for i in 0..self.nd {
+                g_try[i] += alpha * step[i];
+            }
+            let next = self.iterate(pred, &g_try, t)?;
+            *iterations += 1;
+            if self.relative(&next.residual) <= (1.0 - 1e-4 * alpha) * norm || alpha < 1.0 / 64.0 {
+                return Ok((g_try, next));
+            }
+            alpha *= 0.5;
+        }
+    }
+
+    /// The contact state and residual at the trial end-of-step force g.
+    fn iterate(&self, pred: &Prediction, g: &[f64; ND], t: f64) -> Result<Iterate> {
+        let mut du = pred.du;
+        let mut dv = pred.dv;
+        add_mul(&mut du, &self.cu, g, self.nd);
+        add_mul(&mut dv, &self.cv, g, self.nd);
+        let (fe, contacts) = self.contact_forces(&du, &dv, t)?;
+        let mut residual = [0.0; ND];
+        for i in 0..self.nd {
+            residual[i] = fe[i] - g[i];
+        }
+        Ok(Iterate {
+            residual,
+            contacts,
+            du,
+            dv,
+        })
+    }
+
+    /// The dynamic contact forces F − F₀ for a relative state, and each contact's details.
+    pub(super) fn contact_forces(
+        &self,
+        du: &[f64; ND],
+        dv: &[f64; ND],
+        t: f64,
+    ) -> Result<([f64; ND], [ContactSample; 2])> {
+        let f0 = &self.f0;
+        let mut f = [0.0; ND];
+        let mut out = [ContactSample::default(); 2];
+        for (k, c) in self.contacts.iter().enumerate() {
+            let (n, _) = c.normal(du[4 * k + 2]);
+            let cf = c
+                .tangential(n, &[dv[4 * k], dv[4 * k + 1], dv[4 * k + 3]])
+                .map_err(|cause| TimeError::Contact {
+                    contact: c.index,
+                    time_s: t,
+                    cause,
+                })?;
+            f[4 * k] = cf.tangential[0] - f0[4 * k];
+            f[4 * k + 1] = cf.tangential[1] - f0[4 * k + 1];
+            f[4 * k + 2] = -n - f0[4 * k + 2];
+            f[4 * k + 3] = cf.tangential[2] - f0[4 * k + 3];
+            out[k].normal_n = cf.normal_n;
+            out[k].tangential = cf.tangential;
+            out[k].creepage = cf.creepage;
+        }
+        Ok((f, out))
+    }
+
+    /// Largest entry of `r` relative to the force scale.
+    fn relative(&self, r: &[f64; ND]) -> f64 {
+        (0..self.nd)
+            .map(|i| (r[i] / self.scale[i]).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// `(I − J_u C_u − J_v C_v)⁻¹`; an error if the step makes it singular.
+    pub(super) fn newton_matrix(&self, ju: &Mat8, jv: &Mat8) -> Result<Mat8> {
+        let nd = self.nd;
+        let mut a = [[0.0; ND]; ND];
+        for i in 0..nd {
+            for j in 0..nd {
+                let jc: f64 = (0..nd)
+                    .map(|l| ju[i][l] * self.cu[l][j] + jv[i][l] * self.cv[l][j])
+                    .sum();
+                a[i][j] = f64::from(u8::from(i == j)) - jc;
+            }
+        }
+        invert(&a, nd).ok_or_else(|| {
+            invalid(
+                "time_step_s",
+                self.h,
+                "a step for which the contact equations are solvable (I − J C regular)",
+            )
+        })
+    }
+}
+
+/// The linearised law's Jacobian at the steady state: `∂F₃/∂Δu₃ = −k_H`,
+/// `∂F_t/∂Δu₃ = ∂F_t/∂N · dN/dΔu₃ = −H k_H` and `∂F_t/∂Δv = K`.
+pub(super) fn linearised_jacobian(contacts: &[TimeContact]) -> (Mat8, Mat8) {
+    let mut ju = [[0.0; ND]; ND];
+    let mut jv = [[0.0; ND]; ND];
+    for (k, c) in contacts.iter().enumerate() {
+        let (kk, dn) = c.jacobian();
+        let t = [4 * k, 4 * k + 1, 4 * k + 3];
+        let n = 4 * k + 2;
+        ju[n][n] = -c.k_hertz;
+        for r in 0..3 {
+            ju[t[r]][n] = dn[r] * c.k_hertz;
+            for s in 0..3 {
+                jv[t[r]][t[s]] = kk[r][s];
+            }
+        }
+    }
+    (ju, jv)
+}
+
+/// The contact forces' Jacobian at the current state: the exact Hertz slope dN/dΔu₃ and
+/// forward differences of the tangential law in the three relative velocities and in the
+/// load, steps `FD_STEP` of the creepage (x, y: of |γ_xy|; spin: of max(|γ_sp|, |γ_xy|/a))
+/// and of N₀: the local slope. Where the solution sits on a kink of the creep curve
+/// (full-slip onset, or an element of FASTSIM's grid changing between adhesion and slip),
+/// the iterations alternate across it and the backtracking halves the overshoot.
+fn jacobian(
+    contacts: &[TimeContact],
+    du: &[f64; ND],
+    dv: &[f64; ND],
+    state: &[ContactSample; 2],
+    t: f64,
+) -> Result<(Mat8, Mat8)> {
+    let mut ju = [[0.0; ND]; ND];
+    let mut jv = [[0.0; ND]; ND];
+    for (k, c) in contacts.iter().enumerate() {
+        let err = |cause| TimeError::Contact {
+            contact: c.index,
+            time_s: t,
+            cause,
+        };
+        let idx = [4 * k, 4 * k + 1, 4 * k + 3];
+        let n_idx = 4 * k + 2;
+        let (n, dn) = c.normal(du[n_idx]);
+        ju[n_idx][n_idx] = -dn;
+        let v = [dv[idx[0]], dv[idx[1]], dv[idx[2]]];
+        let f = state[k].tangential;
+        let g = state[k].creepage;
+        let gxy = g[0].hypot(g[1]).max(1e-6);
+        let a = c.semi_axis_a_m().map_err(err)?;
+        let scales = [gxy, gxy, g[2].abs().max(gxy / a)];
+        for j in 0..3 {
+            let step = FD_STEP * c.speed() * scales[j];
+            let mut w = v;
+            w[j] += step;
+            let fj = c.tangential(n, &w).map_err(err)?.tangential;
+            for r in 0..3 {
+                jv[idx[r]][idx[j]] = (fj[r] - f[r]) / step;
+            }
+        }
+        if n > 0.0 {
+            let dn_step = FD_STEP * c.n0;
+            let fn_ = c.tangential(n + dn_step, &v).map_err(err)?.tangential;
+            for r in 0..3 {
+                ju[idx[r]][n_idx] = (fn_[r] - f[r]) / dn_step * dn;
+            }
+        }
+    }
+    Ok((ju, jv))
+}
