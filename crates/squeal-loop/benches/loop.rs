@@ -1,7 +1,8 @@
 //! The squeal loop's costs: the bare 6x6 complex eigenvalue solve (faer and the fixed-size
-//! path), one (case, frequency) evaluation, one case over 100 Hz – 5 kHz, and a 450-case
-//! sweep, on the 18 m curve inner wheel (fixtures/curve18m/inner.json) with its wheel
-//! truncated to 60 modes (the size) and with all of it.
+//! path), one (case, frequency) evaluation, the frequency scan of one case over
+//! 100 Hz – 5 kHz, and the 450-case Monte Carlo (`squeal sweep`), on the 18 m curve inner
+//! wheel (fixtures/curve18m/inner.json) with its wheel truncated to 60 modes (the issue's
+//! size) and with all of it.
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};

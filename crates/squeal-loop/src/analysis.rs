@@ -10,7 +10,7 @@
 
 use crate::case_model::CaseModel;
 use crate::closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
-use crate::crossings::{Pole, SweepParams, sweep};
+use crate::crossings::{Pole, ScanParams, scan};
 use crate::eig_small::eigenvector;
 use crate::error::Result;
 use num_complex::Complex64 as C;
@@ -19,8 +19,8 @@ use std::f64::consts::PI;
 /// Tuning knobs of a case analysis.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalysisParams {
-    /// Frequency sweep settings.
-    pub sweep: SweepParams,
+    /// Frequency scan settings.
+    pub scan: ScanParams,
     /// A contact loaded below this (N) drops out of the case.
     pub min_normal_force_n: f64,
     /// Compute closed-loop poles when the rail is rigid.
@@ -33,7 +33,7 @@ pub struct AnalysisParams {
 impl Default for AnalysisParams {
     fn default() -> Self {
         Self {
-            sweep: SweepParams::default(),
+            scan: ScanParams::default(),
             min_normal_force_n: 10.0,
             closed_loop: true,
             closed_loop_max_modes: 200,
@@ -73,13 +73,13 @@ pub struct CaseAnalysis {
     pub unstable: Vec<UnstableFrequency>,
     /// Evaluations of G.
     pub evaluations: usize,
-    /// The sweep hit its evaluation limit.
+    /// The frequency scan hit its evaluation limit.
     pub truncated: bool,
     /// Closed-loop poles (rigid rail, if asked for).
     pub closed_loop: Option<Vec<ClosedLoopPole>>,
 }
 
-/// Sweeps the case over [f_min, f_max] Hz.
+/// Scans the case over [f_min, f_max] Hz.
 pub fn analyse(
     case: &CaseModel,
     f_min_hz: f64,
@@ -93,7 +93,7 @@ pub fn analyse(
             .flatten()
             .map(|m| (m.g, 3 * m.contacts))
     };
-    let outcome = sweep(g, f_min_hz, f_max_hz, &poles, &params.sweep);
+    let outcome = scan(g, f_min_hz, f_max_hz, &poles, &params.scan);
     let unstable = outcome
         .crossings
         .iter()

@@ -118,7 +118,7 @@ impl<'a> CaseModel<'a> {
         }
         let points: Vec<ContactPoint> = active.iter().map(|a| a.point).collect();
         let wheel = ContactModes::new(wheel, &points)
-            .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
+            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         let rail = rail.map(|table| {
             let mut s = [[0.0; 6]; 8];
             for (k, p) in points.iter().enumerate() {
@@ -165,13 +165,11 @@ impl<'a> CaseModel<'a> {
         let mut wheel = zero;
         self.wheel
             .mobility(omega, &mut wheel)
-            .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
+            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         let rail = match &self.rail {
             None => zero,
             Some((table, s)) => {
-                let y0 = table
-                    .eval(omega)
-                    .map_err(|e| crate::error::invalid("track", e.to_string()))?;
+                let y0 = table.eval(omega)?;
                 congruence(s, &y0, s)
             }
         };

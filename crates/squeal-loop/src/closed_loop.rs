@@ -1,5 +1,5 @@
 //! State-space views of a modal wheel on a rigid rail: the closed-loop poles (growth rates)
-//! and the poles of the normally constrained wheel (grid seeds for the sweep).
+//! and the poles of the normally constrained wheel (grid seeds for the frequency scan).
 //!
 //! # Closed loop (rigid rail)
 //! Modal coordinates q (mass-normalised, M modes) with the contact-frame shapes Φ split into
@@ -66,9 +66,9 @@ const T: [usize; 3] = [0, 1, 3];
 const HELD: f64 = 1e-3;
 
 /// Poles of the wheel held normally by the Hertz springs (undamped frequencies; damping
-/// projected on the modes), for seeding the sweep. Only modes the springs stiffen by more
-/// than [`HELD`] take part; the others keep their natural frequencies, which are seeded
-/// anyway.
+/// projected on the modes), for seeding the frequency scan. Only modes the springs stiffen
+/// by more than [`HELD`] take part; the others keep their natural frequencies, which are
+/// seeded anyway.
 pub fn constrained_poles(case: &CaseModel) -> Vec<Pole> {
     let m = modal(case);
     let kh = hertz(case);

@@ -16,14 +16,17 @@
 //!    stay below 0.5 in modulus, are exempt);
 //! 3. every sign change of Im λ_j with Re λ_j possibly above one is bisected to
 //!    `frequency_tolerance_hz` and kept if Re λ_j > 1 there.
+//!
+//! This frequency scan of one case ([`scan`]) is not the Monte Carlo over cases that the
+//! `squeal sweep` command runs ([`crate::Study`]).
 
 use crate::eig_small::{MAX_N, SmallMat, eigenvalues};
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 
-/// Tuning knobs of the frequency sweep.
+/// Tuning knobs of the frequency scan.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SweepParams {
+pub struct ScanParams {
     /// Density of the coarse logarithmic grid.
     pub points_per_decade: usize,
     /// Seeds around each pole at ω_p (1 + k ζ_p) for these k.
@@ -34,11 +37,11 @@ pub struct SweepParams {
     pub min_interval_hz: f64,
     /// Width to which a crossing is bisected, Hz.
     pub frequency_tolerance_hz: f64,
-    /// Upper bound on evaluations of G per case (the sweep reports when it is reached).
+    /// Upper bound on evaluations of G per case (the scan reports when it is reached).
     pub max_evaluations: usize,
 }
 
-impl Default for SweepParams {
+impl Default for ScanParams {
     fn default() -> Self {
         Self {
             points_per_decade: 200,
@@ -69,14 +72,14 @@ pub struct Crossing {
     pub re_lambda: f64,
     /// +1 if Im λ falls through zero as frequency rises (the direction of an isolated lightly
     /// damped resonance: a destabilising encirclement of +1), −1 if it rises. By the
-    /// generalised Nyquist criterion the sum of the senses over a sweep that covers every
+    /// generalised Nyquist criterion the sum of the senses over a scan that covers every
     /// pole of G is the number of unstable closed-loop poles with positive frequency.
     pub sense: i8,
 }
 
-/// What a sweep found and what it cost.
+/// What a scan found and what it cost.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct SweepOutcome {
+pub struct ScanOutcome {
     /// Crossings, by rising frequency.
     pub crossings: Vec<Crossing>,
     /// Evaluations of G.
@@ -95,19 +98,19 @@ struct Sample {
     lam: [C; MAX_N],
 }
 
-/// The sweep over [f_min, f_max] Hz for an open loop `g(ω) -> Option<(G, n)>`.
-pub fn sweep<F>(
+/// The frequency scan over [f_min, f_max] Hz for an open loop `g(ω) -> Option<(G, n)>`.
+pub fn scan<F>(
     mut g: F,
     f_min_hz: f64,
     f_max_hz: f64,
     poles: &[Pole],
-    params: &SweepParams,
-) -> SweepOutcome
+    params: &ScanParams,
+) -> ScanOutcome
 where
     F: FnMut(f64) -> Option<(SmallMat, usize)>,
 {
-    let mut out = SweepOutcome::default();
-    let mut eval = |f: f64, out: &mut SweepOutcome| -> Option<Sample> {
+    let mut out = ScanOutcome::default();
+    let mut eval = |f: f64, out: &mut ScanOutcome| -> Option<Sample> {
         out.evaluations += 1;
         let (mut m, n) = g(2.0 * PI * f)?;
         let mut lam = [C::new(0.0, 0.0); MAX_N];
@@ -163,7 +166,7 @@ where
 
 /// Eigenvalue loci on a grid of frequencies (Hz): for each frequency the n eigenvalues of G,
 /// ordered so that column j follows one locus (nearest-neighbour matching from sample to
-/// sample, as in the sweep). Frequencies where G cannot be formed are left out.
+/// sample, as in the scan). Frequencies where G cannot be formed are left out.
 pub fn loci<F>(mut g: F, frequencies_hz: &[f64]) -> Vec<(f64, Vec<C>)>
 where
     F: FnMut(f64) -> Option<(SmallMat, usize)>,
@@ -193,7 +196,7 @@ where
     out
 }
 
-fn initial_grid(f_min: f64, f_max: f64, poles: &[Pole], params: &SweepParams) -> Vec<f64> {
+fn initial_grid(f_min: f64, f_max: f64, poles: &[Pole], params: &ScanParams) -> Vec<f64> {
     let decades = (f_max / f_min).log10();
     let n = ((decades * params.points_per_decade as f64).ceil() as usize).max(2);
     let mut grid: Vec<f64> = (0..=n)
@@ -235,7 +238,7 @@ fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
     m
 }
 
-fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &SweepParams) -> bool {
+fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &ScanParams) -> bool {
     (0..a.n).any(|i| {
         let (la, lb) = (a.lam[i], b.lam[m[i]]);
         let d = (lb - la).norm();
@@ -257,15 +260,15 @@ fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &SweepPa
 #[allow(clippy::too_many_arguments)]
 fn bisect<E>(
     eval: &mut E,
-    out: &mut SweepOutcome,
+    out: &mut ScanOutcome,
     mut fa: f64,
     mut la: C,
     mut fb: f64,
     mut lb: C,
-    params: &SweepParams,
+    params: &ScanParams,
 ) -> Option<Crossing>
 where
-    E: FnMut(f64, &mut SweepOutcome) -> Option<Sample>,
+    E: FnMut(f64, &mut ScanOutcome) -> Option<Sample>,
 {
     let sense = if lb.im < la.im { 1 } else { -1 };
     for _ in 0..60 {
@@ -328,23 +331,23 @@ mod tests {
                 omega_rad_s: 2.0 * PI * fn_hz,
                 damping_ratio: zeta,
             }];
-            let out = sweep(
+            let out = scan(
                 single_dof(1.3, fn_hz, zeta),
                 100.0,
                 5000.0,
                 &poles,
-                &SweepParams::default(),
+                &ScanParams::default(),
             );
             assert_eq!(out.crossings.len(), 1, "{out:?}");
             let c = out.crossings[0];
             assert!((c.frequency_hz - fn_hz).abs() < 0.01, "{c:?}");
             assert!((c.re_lambda - 1.3).abs() < 1e-3, "{c:?}");
-            let below = sweep(
+            let below = scan(
                 single_dof(0.9, fn_hz, zeta),
                 100.0,
                 5000.0,
                 &poles,
-                &SweepParams::default(),
+                &ScanParams::default(),
             );
             assert!(below.crossings.is_empty());
         }
@@ -355,12 +358,12 @@ mod tests {
         // No pole seeds: the coarse grid plus refinement must still find a zeta = 1e-3 peak
         // (its locus passes the grid with a large jump that triggers refinement) as long as
         // a coarse sample falls inside the circle's reach, here within a few bandwidths.
-        let out = sweep(
+        let out = scan(
             single_dof(50.0, 1234.5, 1e-3),
             100.0,
             5000.0,
             &[],
-            &SweepParams::default(),
+            &ScanParams::default(),
         );
         assert_eq!(out.crossings.len(), 1, "{out:?}");
         assert!((out.crossings[0].frequency_hz - 1234.5).abs() < 0.01);

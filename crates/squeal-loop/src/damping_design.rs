@@ -13,9 +13,9 @@
 //! move squeal to another).
 
 use crate::error::Result;
-use crate::monte_carlo::Study;
 use crate::occurrence::{ModeOccurrence, mode_occurrence};
 use crate::scenario::{DampingMultiplier, Scenario};
+use crate::study::Study;
 
 /// Knobs of the multiplier search.
 #[derive(Debug, Clone, Copy, PartialEq)]

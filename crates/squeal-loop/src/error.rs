@@ -21,6 +21,22 @@ pub enum LoopError {
         /// The contact crate's error (shown in this error's message, so not chained again).
         cause: contact_fastsim::ContactError,
     },
+    /// The wheel's modal model could not be read, edited or evaluated.
+    #[error("{path}: {source}")]
+    Wheel {
+        /// Where in the scenario (e.g. `wheel.modal_model`, `wheel.damping_multipliers[0]`).
+        path: String,
+        /// The wheel crate's error.
+        #[source]
+        source: wheel_modal::WheelModalError,
+    },
+    /// The track's rail mobility could not be built or evaluated.
+    #[error("track: {source}")]
+    Track {
+        /// The track crate's error.
+        #[from]
+        source: track_mobility::TrackError,
+    },
     /// A file could not be read.
     #[error("{path}: {source}")]
     Io {
@@ -34,6 +50,14 @@ pub enum LoopError {
 
 /// Result alias of this crate.
 pub type Result<T> = std::result::Result<T, LoopError>;
+
+/// `map_err` adaptor: the wheel crate's error at `path` of the scenario.
+pub(crate) fn wheel_error(
+    path: impl Into<String>,
+) -> impl FnOnce(wheel_modal::WheelModalError) -> LoopError {
+    let path = path.into();
+    move |source| LoopError::Wheel { path, source }
+}
 
 pub(crate) fn invalid(path: impl Into<String>, message: impl Into<String>) -> LoopError {
     LoopError::Invalid {

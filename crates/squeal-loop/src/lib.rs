@@ -49,23 +49,23 @@ mod crossings;
 mod damping_design;
 mod eig_small;
 mod error;
-mod monte_carlo;
 mod occurrence;
 mod open_loop;
 pub mod scenario;
+mod study;
 
 pub use analysis::{AnalysisParams, CaseAnalysis, ModeParticipation, UnstableFrequency, analyse};
 pub use case_model::{ActiveContact, CaseInput, CaseModel, ContactInput, total_mobility};
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
-pub use crossings::{Crossing, Pole, SweepOutcome, SweepParams, loci, sweep};
+pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
 pub use damping_design::{
     DampingOutcome, SearchParams, apply_multipliers, occurrence_per_mode, search_multipliers,
 };
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
-pub use monte_carlo::{CaseRecord, Study};
 pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,
     mode_occurrence, tone_occurrence,
 };
 pub use open_loop::{ContactLaw, ContactMatrix, LoopMatrices, MAX_CONTACTS, assemble};
+pub use study::{CaseRecord, Study};

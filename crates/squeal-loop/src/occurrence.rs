@@ -5,7 +5,7 @@
 //! 10 % of the 450 cases"). Bands are the one-third-octave bands of IEC 61260-1 (base-10
 //! mid-band frequencies 10^(k/10) Hz, edges at 10^(±1/20) of the mid-band).
 
-use crate::monte_carlo::CaseRecord;
+use crate::study::CaseRecord;
 
 /// Occurrence in one one-third-octave band.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -232,9 +232,9 @@ fn summary(source: &scenario_source::Source, records: &[CaseRecord], elapsed_s: 
         "failed": failed,
         "analysis": {
             "min_normal_force_n": a.min_normal_force_n,
-            "points_per_decade": a.sweep.points_per_decade,
-            "max_relative_change": a.sweep.max_relative_change,
-            "frequency_tolerance_hz": a.sweep.frequency_tolerance_hz,
+            "points_per_decade": a.scan.points_per_decade,
+            "max_relative_change": a.scan.max_relative_change,
+            "frequency_tolerance_hz": a.scan.frequency_tolerance_hz,
             "evaluations": evaluations,
             "cases_truncated": truncated,
         },

@@ -5,15 +5,15 @@ use super::param::{Param, Range};
 use super::sampler::{Draw, Nominal, Sampler, Validate};
 use crate::analysis::AnalysisParams;
 use crate::case_model::{CaseInput, ContactInput};
-use crate::crossings::SweepParams;
-use crate::error::{LoopError, Result, invalid};
+use crate::crossings::ScanParams;
+use crate::error::{LoopError, Result, invalid, wheel_error};
 use rand_pcg::Pcg64;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use squeal_frames::ContactPoint;
 use std::path::{Path, PathBuf};
 use track_mobility::TrackConfig;
-use wheel_modal::WheelModel;
+use wheel_modal::{WheelModalError, WheelModel};
 
 /// The schema tag of scenario files.
 pub const SCENARIO_SCHEMA: &str = "squeal-scenario/1";
@@ -137,9 +137,9 @@ impl Default for AnalysisSpec {
         let p = AnalysisParams::default();
         Self {
             min_normal_force_n: p.min_normal_force_n,
-            points_per_decade: p.sweep.points_per_decade,
-            max_relative_change: p.sweep.max_relative_change,
-            frequency_tolerance_hz: p.sweep.frequency_tolerance_hz,
+            points_per_decade: p.scan.points_per_decade,
+            max_relative_change: p.scan.max_relative_change,
+            frequency_tolerance_hz: p.scan.frequency_tolerance_hz,
             closed_loop: p.closed_loop,
             closed_loop_max_modes: p.closed_loop_max_modes,
         }
@@ -165,12 +165,12 @@ impl AnalysisSpec {
             self.frequency_tolerance_hz,
         )?;
         Ok(AnalysisParams {
-            sweep: SweepParams {
+            scan: ScanParams {
                 points_per_decade: self.points_per_decade,
                 max_relative_change: self.max_relative_change,
                 frequency_tolerance_hz: self.frequency_tolerance_hz,
                 min_interval_hz: self.frequency_tolerance_hz.min(1e-3),
-                ..SweepParams::default()
+                ..ScanParams::default()
             },
             min_normal_force_n: self.min_normal_force_n,
             closed_loop: self.closed_loop,
@@ -258,12 +258,9 @@ impl Scenario {
             Range::positive("").check(&format!("{path}.factor"), d.factor)?;
             wheel
                 .scale_damping_near(d.mode_hz, d.factor, &Default::default())
-                .map_err(|e| invalid(path, e.to_string()))?;
+                .map_err(wheel_error(path))?;
         }
-        let track = file
-            .track
-            .resolved()
-            .map_err(|e| invalid("track", e.to_string()))?;
+        let track = file.track.resolved()?;
         let analysis = file.analysis.resolve()?;
         let scenario = Self {
             file,
@@ -284,7 +281,7 @@ impl Scenario {
             Range::positive("").check(&path, d.factor)?;
             s.wheel
                 .scale_damping_near(d.mode_hz, d.factor, &Default::default())
-                .map_err(|e| invalid(path, e.to_string()))?;
+                .map_err(wheel_error(path))?;
         }
         Ok(s)
     }
@@ -342,11 +339,17 @@ fn load_wheel(spec: &ModalModelSpec, base_dir: &Path) -> Result<WheelModel> {
     match spec {
         ModalModelSpec::Path(p) => {
             let path: PathBuf = base_dir.join(p);
-            WheelModel::from_path(&path)
-                .map_err(|e| invalid("wheel.modal_model", format!("{}: {e}", path.display())))
+            WheelModel::from_path(&path).map_err(|source| {
+                // An I/O error names the file already; the others only their JSON path.
+                let key = match source {
+                    WheelModalError::Io { .. } => "wheel.modal_model".to_owned(),
+                    _ => format!("wheel.modal_model: {}", path.display()),
+                };
+                LoopError::Wheel { path: key, source }
+            })
         }
         ModalModelSpec::Inline(v) => {
-            WheelModel::from_json_value(v).map_err(|e| invalid("wheel.modal_model", e.to_string()))
+            WheelModel::from_json_value(v).map_err(wheel_error("wheel.modal_model"))
         }
     }
 }

@@ -1,4 +1,4 @@
-//! The adaptive sweep against brute force: a uniform 0.05 Hz grid over 100 Hz – 5 kHz
+//! The adaptive frequency scan against brute force: a uniform 0.05 Hz grid over 100 Hz – 5 kHz
 //! (about 100 000 evaluations, 40 samples per half-power band of the lightest fixture mode)
 //! with plain nearest-neighbour locus matching finds the same crossings on cases of the
 //! 18 m curve (FE wheel, continuous track), and a ζ = 1e-4 wheel (synthetic) loses none.
@@ -60,14 +60,14 @@ fn compare(model: &CaseModel, s: &Scenario, label: &str, step: f64) -> usize {
                 .unstable
                 .iter()
                 .any(|u| (u.frequency_hz - f).abs() < tol),
-            "{label}: brute force finds {f} Hz (Re λ {re}), the sweep does not: {:?}",
+            "{label}: brute force finds {f} Hz (Re λ {re}), the scan does not: {:?}",
             adaptive.unstable
         );
     }
     for u in &adaptive.unstable {
         assert!(
             brute.iter().any(|(f, _)| (u.frequency_hz - f).abs() < tol),
-            "{label}: the sweep finds {u:?}, brute force does not: {brute:?}"
+            "{label}: the scan finds {u:?}, brute force does not: {brute:?}"
         );
     }
     brute.len()

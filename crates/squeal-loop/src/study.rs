@@ -34,18 +34,18 @@ pub struct Study<'s> {
 impl<'s> Study<'s> {
     /// Builds the shared rail table (none for a rigid track).
     pub fn new(scenario: &'s Scenario) -> Result<Self> {
-        let track = scenario
-            .track
-            .build()
-            .map_err(|e| invalid("track", e.to_string()))?;
+        let track = scenario.track.build()?;
         let rail = if matches!(track, track_mobility::Track::Rigid) {
             None
         } else {
             let f = scenario.file.frequency_hz;
             // A margin so that bisection at the ends stays inside the table.
-            let table =
-                RailMobilityTable::new(&track, 0.95 * f.min, 1.05 * f.max, &TableParams::default())
-                    .map_err(|e| invalid("track", e.to_string()))?;
+            let table = RailMobilityTable::new(
+                &track,
+                0.95 * f.min,
+                1.05 * f.max,
+                &TableParams::default(),
+            )?;
             Some(table)
         };
         Ok(Self { scenario, rail })
