@@ -18,8 +18,9 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use wheel_fe::section::GeometrySpec;
-use wheel_fe::{Family, Group, Params, SectionFile, solve_section, solve_section_groups};
+use wheel_fe::{
+    Family, GeometrySpec, Group, Params, SectionFile, solve_section, solve_section_groups,
+};
 
 const SECTION: &str = "fixtures/curve18m/wheel-section.json";
 /// The inner (left) wheel, flange towards wheel +y, as the section file describes it.

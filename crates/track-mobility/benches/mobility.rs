@@ -4,14 +4,14 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use track_mobility::section::compute_builtin;
+use track_mobility::compute_builtin;
 use track_mobility::*;
 
 fn bench(c: &mut Criterion) {
     c.bench_function("RailSection::builtin 60R2 (generated table)", |b| {
         b.iter(|| RailSection::builtin(black_box("60R2")).unwrap())
     });
-    c.bench_function("section::compute_builtin 60R2 (from the outline)", |b| {
+    c.bench_function("compute_builtin 60R2 (from the outline)", |b| {
         b.iter(|| compute_builtin(black_box("60R2")).unwrap())
     });
     let track = TrackConfig::default().build().unwrap();

@@ -3,22 +3,22 @@
 //! wheel's nominal contact point 0; axes x forward, y right, z down; DOFs `ux uy uz rx ry rz`).
 //!
 //! # Models (time dependence `exp(+i w t)`, mobility = velocity / force)
-//! * Support ([`support`]): pad - sleeper - ballast smeared over the sleeper spacing,
+//! * Support (`support.rs`): pad - sleeper - ballast smeared over the sleeper spacing,
 //!   `s(w) = s_p (s_b - m_s w^2) / (s_p + s_b - m_s w^2)` per metre, hysteretic losses
 //!   `k (1 + i eta)`; or a single layer on a rigid slab (embedded rail).
-//! * Vertical ([`vertical`]): infinite Timoshenko beam on the support, closed-form point and
+//! * Vertical (`vertical.rs`): infinite Timoshenko beam on the support, closed-form point and
 //!   transfer receptances as sums over the two wavenumber branches (Thompson, Railway Noise
 //!   and Vibration, 2009, ch. 3; Grassie et al. 1982); the Euler-Bernoulli beam as a limit.
-//! * Lateral + torsion ([`lateral`]): Timoshenko lateral bending coupled with torsion about
+//! * Lateral + torsion (`lateral.rs`): Timoshenko lateral bending coupled with torsion about
 //!   the shear centre (St Venant + warping), load at the head, pad at the foot; residues over
-//!   the roots of the wavenumber determinant ([`wavenumber`]).
-//! * Web flexibility ([`web`]): head and foot beams joined by the flexible web, after the
+//!   the roots of the wavenumber determinant (`wavenumber.rs`).
+//! * Web flexibility (`web.rs`): head and foot beams joined by the flexible web, after the
 //!   multiple-beam model of Wu & Thompson (JASA 106, 1999): the head-on-web motion above
 //!   about 1.5 kHz. Used by default for sections that carry their parts (built-in ones).
-//! * Longitudinal ([`longitudinal`]): rod on the longitudinal support; a head load also
+//! * Longitudinal (`longitudinal.rs`): rod on the longitudinal support; a head load also
 //!   bends the rail vertically (head above the neutral axis). Pitch `ry` and yaw `rz` come
 //!   from the moment receptances of the vertical and lateral beams.
-//! * Assembly ([`mobility`]): rigid transfers (squeal-frames) from the centroid and the
+//! * Assembly (`mobility.rs`): rigid transfers (squeal-frames) from the centroid and the
 //!   shear centre to the reference point: symmetric (reciprocity), `Re Y` positive
 //!   semidefinite (passivity). [`RailMobilityTable`] tabulates it for fast evaluation.
 //!
@@ -40,25 +40,34 @@
 //! assert!((y[1][3] - y[3][1]).norm() <= 1e-12 * y[1][3].norm());
 //! ```
 
-pub mod config;
+mod config;
 mod error;
-pub mod lateral;
-pub mod longitudinal;
-pub mod mobility;
-pub mod outline;
-pub mod section;
-pub mod support;
-pub mod table;
-pub mod track;
-pub mod vertical;
-pub mod wavenumber;
-pub mod web;
+mod lateral;
+mod longitudinal;
+mod mobility;
+mod outline;
+mod section;
+mod support;
+mod table;
+mod track;
+mod vertical;
+mod wavenumber;
+mod web;
 
-pub use config::TrackConfig;
+pub use config::{
+    BallastConfig, ContinuousConfig, EmbeddedConfig, LayerConfig, PadConfig, RailConfig,
+    SleeperConfig, TrackConfig,
+};
 pub use error::TrackError;
-pub use mobility::{LateralModel, MobilityParams, at_contacts, rail_mobility};
-pub use section::RailSection;
-pub use support::{Direction, DoubleLayer, EmbeddedLayer, Support};
+pub use lateral::LateralBeam;
+pub use longitudinal::rod_receptance;
+pub use mobility::{LateralModel, MobilityParams, at_contacts, rail_mobility, uses_web_model};
+pub use section::{
+    BUILTIN_SECTIONS, OutlineProperties, PartProperties, RailSection, SectionParts,
+    compute_builtin, properties_60e1, properties_grooved,
+};
+pub use support::{Ballast, Direction, DoubleLayer, EmbeddedLayer, Pad, Support};
 pub use table::{RailMobilityTable, TableParams};
 pub use track::{RailMaterial, SupportedRail, Track};
 pub use vertical::{BeamTheory, BendingBeam, BendingReceptance};
+pub use web::TwoBeam;

@@ -32,9 +32,9 @@ use crate::vertical::BeamTheory;
 /// Which lateral/torsion model to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LateralModel {
-    /// Rigid cross-section: lateral bending + torsion with warping ([`crate::lateral`]).
+    /// Rigid cross-section: lateral bending + torsion with warping ([`crate::LateralBeam`]).
     OneBeam,
-    /// Head and foot beams coupled by the flexible web ([`crate::web`]) when the section
+    /// Head and foot beams coupled by the flexible web ([`crate::TwoBeam`]) when the section
     /// has parts (built-in sections whose lateral numbers were not overridden); falls back
     /// to `OneBeam` otherwise ([`uses_web_model`] tells which).
     #[default]

@@ -2,7 +2,6 @@
 // Numbers given in the scenario must reach the model unchanged: exact comparison is the check.
 #![allow(clippy::float_cmp)]
 
-use track_mobility::config::*;
 use track_mobility::*;
 
 const DESIGN_EXAMPLE: &str = r#"{ "model": "continuous",

@@ -3,7 +3,6 @@
 mod common;
 
 use num_complex::Complex64 as C;
-use track_mobility::config::{ContinuousConfig, EmbeddedConfig, LayerConfig};
 use track_mobility::*;
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
@@ -144,7 +143,7 @@ fn all_tracks() -> Vec<(String, Track)> {
         (
             "continuous 60E1".into(),
             TrackConfig::Continuous(ContinuousConfig {
-                rail: config::RailConfig {
+                rail: RailConfig {
                     section: Some("60E1".into()),
                     ..Default::default()
                 },

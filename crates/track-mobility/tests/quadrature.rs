@@ -170,8 +170,7 @@ fn rod_closed_form_matches_quadrature() {
         let s = rail.support.stiffness_per_m(Direction::Longitudinal, w);
         let d = |k: C| vec![ea * k * k - rail.mass_per_m() * w * w + s];
         for x in [0.0, 1.3] {
-            let closed =
-                track_mobility::longitudinal::rod_receptance(ea, rail.mass_per_m(), s, w, x);
+            let closed = track_mobility::rod_receptance(ea, rail.mass_per_m(), s, w, x);
             // Truncation error < 1e-8 relative (see common::quadrature).
             let q = quadrature(&d, 1, x, 3.0e3, 1e-10 * closed.norm());
             assert!(

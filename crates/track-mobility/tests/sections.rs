@@ -1,6 +1,6 @@
 //! Section properties: the outline computation against published numbers.
 
-use track_mobility::section::*;
+use track_mobility::*;
 
 fn published() -> serde_json::Value {
     serde_json::from_str(include_str!("data/sections-en13674.json")).unwrap()

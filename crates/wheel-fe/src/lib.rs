@@ -15,8 +15,8 @@
 //!
 //! so a mode with Uᵀ M_n U = 1 is mass-normalised in 3-D (∫ρ u·u dV = 1). The section is
 //! meshed with 9-node quadrilaterals ([`mesh_blocks`]); Bₙ is the strain–displacement
-//! matrix of the harmonic (see [`axisymmetric`]); the eigenproblem is solved densely
-//! ([`eigen`]). Sources: Wilson, AIAA J. 3 (1965) 2269; Zienkiewicz, Taylor & Zhu, The
+//! matrix of the harmonic (see `axisymmetric.rs`); the eigenproblem is solved densely
+//! (`eigen.rs`). Sources: Wilson, AIAA J. 3 (1965) 2269; Zienkiewicz, Taylor & Zhu, The
 //! Finite Element Method: Its Basis and Fundamentals, 7th ed., §9.3; the wheel FE models
 //! of Thompson, Railway Noise and Vibration (2009), ch. 5, and of the paper (Sect. 2), whose
 //! rubber properties were tuned to measured modes.
@@ -50,31 +50,35 @@
 //! assert_eq!(modes.fields.len(), 2);
 //! ```
 
-pub mod analysis;
-pub mod assembly;
-pub mod axisymmetric;
-pub mod damping;
-pub mod eigen;
+mod analysis;
+mod assembly;
+mod axisymmetric;
+mod damping;
+mod eigen;
 mod error;
-pub mod material;
-pub mod mesh;
-pub mod parametric;
-pub mod point;
-pub mod quad9;
-pub mod section;
+mod material;
+mod mesh;
+mod parametric;
+mod point;
+mod quad9;
+mod section;
 
 pub use analysis::{
     FeMode, GroupModes, Params, Progress, WheelFeResult, solve_group, solve_section,
     solve_section_groups,
 };
-pub use assembly::{Coo, DofMap, Group, HubSupport};
+pub use assembly::{Assembled, Coo, DofMap, Group, HubSupport, assemble};
 pub use axisymmetric::ElementParams;
-pub use damping::{DampingRule, MeasuredDamping};
+pub use damping::{DampingRule, MeasuredDamping, ModeForDamping};
 pub use eigen::{EigenSolver, LanczosParams};
 pub use error::{Result, WheelFeError};
 pub use material::{Material, MaterialSpec};
 pub use mesh::{Block, Element, Mesh, MeshParams, Region, mesh_blocks};
-pub use parametric::ResilientWheelDims;
+pub use parametric::{REGION_NAMES, ResilientWheelDims};
 pub use point::{PointField, PointLocation};
-pub use section::{SECTION_SCHEMA, Section, SectionFile};
+pub use quad9::ShapeAt;
+pub use section::{
+    ContactPointSpec, GeometrySpec, HubSpec, MeshSpec, RegionSpec, SECTION_SCHEMA, Section,
+    SectionFile, SolveSpec,
+};
 pub use wheel_modal::Family;

@@ -11,7 +11,7 @@
 
 mod common;
 use common::{rectangle, steel};
-use wheel_fe::{DofMap, EigenSolver, Group, HubSupport, Params, assembly::assemble, solve_group};
+use wheel_fe::{DofMap, EigenSolver, Group, HubSupport, Params, assemble, solve_group};
 
 fn wheel_like_mesh(size: f64) -> wheel_fe::Mesh {
     // A thick annulus, clamped at the bore: plate and ring behaviour mixed.
