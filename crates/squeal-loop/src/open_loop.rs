@@ -1,4 +1,5 @@
-//! The open-loop matrix of the squeal loop (paper Eq. 3.1–3.9; DESIGN.md loop steps 4–6).
+//! The open-loop matrix of the squeal loop (paper Eq. 3.1–3.9; docs/design.md, "The loop",
+//! steps 4–6).
 //!
 //! With the total contact-frame mobility `Y = Y^W + Y^R + Y^C` over the DOFs
 //! `[x y z s]` of each contact, split into tangential (x, y, s) and normal (z) parts:
@@ -12,6 +13,28 @@
 //! K = blockdiag(K_k) (3×3 per contact) and H = blockdiag(H_k) (3×1 per contact). One contact
 //! gives Huang's single-point loop (3×3 G); nothing divides by an unloaded contact since an
 //! unloaded contact is removed before assembly.
+//!
+//! # The paper's notation in these blocks
+//! The paper numbers the contact-frame DOFs 1 (longitudinal), 2 (lateral), 3 (normal) and
+//! 6 (spin) — here indices 0, 1, 2, 3 of `[x y z s]` — and writes `Y_ij,kl` for the velocity
+//! of DOF i at contact k per unit force of DOF j at contact l. The tangential vectors are
+//! ordered `[x1 y1 s1 x2 y2 s2]` in both. Then:
+//!
+//! * `C` (Eq. 3.5), Y without the normal rows and columns, is `Y_tt`.
+//! * `d_n` (Eq. 3.2), the tangential velocities at both contacts per unit normal force at
+//!   contact n, is column n of `Y_tn`.
+//! * `a_n` (Eq. 3.3, its two-row layout a fraction: every entry over `Y_33,nn`) is row n of
+//!   `Y_nt` divided by `(Y_nn)_nn`.
+//! * `b_nᵀ` (Eq. 3.4) is row n of `B = −Y_nn⁻¹ Y_nt`: with the 2×2 inverse written out and
+//!   `Y_33,21 = Y_33,12` (reciprocity), row 1 is `−(Y_33,22 Y_33,11 a_1 − Y_33,12 Y_33,22 a_2)
+//!   / (Y_33,11 Y_33,22 − Y_33,12²)`, the paper's expression for n = 1 (and likewise n = 2).
+//!   The code inverts `Y_nn` as it stands, without assuming the symmetry.
+//! * `E = C + d_1 b_1ᵀ + d_2 b_2ᵀ` (Eq. 3.5) is `Y_tt + Y_tn B`, the sum over n of
+//!   (column n of `Y_tn`)(row n of `B`).
+//! * `H̃ = H {b_1ᵀ; b_2ᵀ}` (Eq. 3.9) is `H B`, so the paper's loop `F = K E F + H̃ F` is
+//!   `F_t = G F_t`.
+//!
+//! For one contact the same formulas hold with n = 1 only: `b_1ᵀ = −a_1`.
 
 use crate::eig_small::{MAX_N, SmallMat};
 use num_complex::Complex64 as C;

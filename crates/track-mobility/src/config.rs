@@ -1,4 +1,5 @@
-//! Scenario keys of the `track` object (DESIGN.md), defaults and validation.
+//! Scenario keys of the `track` object (docs/design.md, "Scenario file"), defaults and
+//! validation.
 //!
 //! Every key is optional where a built-in section or a default exists. Defaults describe the
 //! paper's tram track (18 m curve: grooved rail, ballasted track) and are justified in
@@ -55,36 +56,55 @@ impl Default for TrackConfig {
 /// Rail keys: a named section, optionally overridden number by number.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
 pub struct RailConfig {
     /// Built-in section name: `60E1`, `UIC60`, `60R2` (Ri60N), `59R2` (Ri59N).
     pub section: Option<String>,
+    /// Young's modulus of the rail steel, Pa.
     pub young_pa: Option<f64>,
+    /// Poisson's ratio of the rail steel (gives the shear modulus G = E / (2 (1 + ν))).
     pub poisson: Option<f64>,
+    /// Density of the rail steel, kg/m^3.
     pub density_kg_m3: Option<f64>,
+    /// Loss factor of the rail, applied to both E and G (E (1 + iη)).
     pub loss_factor: Option<f64>,
+    /// Cross-section area, m^2 (mass per metre = density × area).
     pub area_m2: Option<f64>,
+    /// Second moment of area for vertical bending, m^4.
     pub i_vertical_m4: Option<f64>,
+    /// Second moment of area for lateral bending, m^4.
     pub i_lateral_m4: Option<f64>,
+    /// Timoshenko shear coefficient of vertical bending.
     pub shear_coefficient_vertical: Option<f64>,
+    /// Timoshenko shear coefficient of lateral bending.
     pub shear_coefficient_lateral: Option<f64>,
+    /// St Venant torsion constant, m^4.
     pub torsion_constant_m4: Option<f64>,
+    /// Warping constant about the shear centre, m^6.
     pub warping_constant_m6: Option<f64>,
+    /// Polar moment of area about the centroid, m^4.
     pub polar_moment_m4: Option<f64>,
+    /// Depth of the shear centre below the top of the head, m.
     pub shear_centre_below_head_m: Option<f64>,
+    /// Depth of the centroid below the top of the head, m.
     pub centroid_below_head_m: Option<f64>,
+    /// Depth of the foot's underside (where the pad acts) below the top of the head: the
+    /// rail height, m.
     pub foot_below_head_m: Option<f64>,
 }
 
 /// Pad keys (per rail seat).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
 pub struct PadConfig {
+    /// Vertical stiffness of one rail seat, N/m.
     pub vertical_stiffness_n_per_m: Option<f64>,
+    /// Lateral stiffness of one rail seat, N/m (acting at the foot).
     pub lateral_stiffness_n_per_m: Option<f64>,
+    /// Longitudinal (shear) stiffness of one rail seat, N/m.
     pub longitudinal_stiffness_n_per_m: Option<f64>,
+    /// Roll stiffness of one rail seat (rotation about the rail axis), N m/rad.
     pub rotational_stiffness_nm_per_rad: Option<f64>,
+    /// Loss factor of every pad stiffness.
     pub loss_factor: Option<f64>,
 }
 
@@ -99,26 +119,34 @@ pub struct SleeperConfig {
 /// Ballast keys (per half sleeper).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
 pub struct BallastConfig {
+    /// Vertical stiffness under one half sleeper, N/m.
     pub vertical_stiffness_n_per_m: Option<f64>,
+    /// Lateral stiffness under one half sleeper, N/m.
     pub lateral_stiffness_n_per_m: Option<f64>,
+    /// Longitudinal stiffness under one half sleeper, N/m.
     pub longitudinal_stiffness_n_per_m: Option<f64>,
+    /// Loss factor of every ballast stiffness.
     pub loss_factor: Option<f64>,
 }
 
 /// `"model": "continuous"`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
 pub struct ContinuousConfig {
+    /// The rail: a named section, optionally overridden number by number.
     #[serde(default)]
     pub rail: RailConfig,
+    /// Distance between sleepers, m (the support is smeared over it: stiffness and mass
+    /// per support divided by the spacing).
     pub sleeper_spacing_m: Option<f64>,
+    /// The rail pad, per rail seat.
     #[serde(default)]
     pub pad: PadConfig,
+    /// The half sleeper under one rail.
     #[serde(default)]
     pub sleeper: SleeperConfig,
+    /// The ballast under one half sleeper.
     #[serde(default)]
     pub ballast: BallastConfig,
 }
@@ -142,10 +170,11 @@ pub struct LayerConfig {
 /// `"model": "embedded"`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-#[allow(missing_docs)]
 pub struct EmbeddedConfig {
+    /// The rail: a named section, optionally overridden number by number.
     #[serde(default)]
     pub rail: RailConfig,
+    /// The elastic layer the rail is embedded in, per metre of rail.
     #[serde(default)]
     pub layer: LayerConfig,
 }
