@@ -26,7 +26,8 @@ const SECTION: &str = "fixtures/curve18m/wheel-section.json";
 /// The inner (left) wheel, flange towards wheel +y, as the section file describes it.
 const OUTPUT: &str = "fixtures/curve18m/wheel.json";
 /// The outer (right) wheel: the same wheel mirrored, flange towards wheel −y
-/// (`axial_sign` −1), so that one frame serves both wheels of the axle (DESIGN.md).
+/// (`axial_sign` −1), so that one frame serves both wheels of the axle (docs/design.md,
+/// "Frames, DOFs and signs").
 const OUTPUT_OUTER: &str = "fixtures/curve18m/wheel-outer.json";
 
 /// (family, n, target Hz) of the tuned modes.

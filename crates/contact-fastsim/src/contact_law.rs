@@ -3,7 +3,7 @@
 //! # Model
 //! The tangential force on the wheel is one function `F_t(γ, N)`: Hertz gives the patch at
 //! load N, the friction law gives μ for the creepage, FASTSIM gives the force. The squeal loop
-//! needs its linearisation about the steady state (DESIGN.md, loop step 5):
+//! needs its linearisation about the steady state (docs/design.md, "The loop", step 5):
 //!
 //! ```text
 //! dF_t = K dV^s_t + H dF_3,    K = (1/V0) ∂F_t/∂γ  (3×3),   H = ∂F_t/∂F_3 = −∂F_t/∂N  (3)
@@ -11,7 +11,8 @@
 //!
 //! since the dynamic creepage is V^s/V0 (spin: Ω^s_z/V0) and F_3 = −N is the normal force on
 //! the wheel along z_k (which points into the rail). With F_t = μ N this is the paper's
-//! `K = (N0/V0) ∂μ/∂γ` and `H = μ + N0 ∂μ/∂f3`, the signs fixed by DESIGN.md's frames.
+//! `K = (N0/V0) ∂μ/∂γ` and `H = μ + N0 ∂μ/∂f3`, the signs fixed by the frames of
+//! docs/design.md.
 //! H contains the change of force with load through the patch size and, via
 //! `γ_tot = √(γx² + γy² + (a γsp)²)`, through the falling friction law.
 //!

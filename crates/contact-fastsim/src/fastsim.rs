@@ -29,13 +29,14 @@
 //!
 //! # Variants
 //! - [`FastsimVariant::Kalker`]: the three constant flexibilities above (1982; as the paper).
-//! - [`FastsimVariant::Blended`]: CONTACT's default (Vollebregt, CONTACT user guide; DESIGN.md):
-//!   as creepage grows the three flexibilities blend towards the one combined value
-//!   `L_c = (ξ² + η² + (φ f4/f3)²) / (ξ²/L1 + η²/L2 + (φ f4/f3)²/L3)`, `f3 = 8a/3`,
+//! - [`FastsimVariant::Blended`]: CONTACT's default (Vollebregt, CONTACT user guide;
+//!   docs/design.md): as creepage grows the three flexibilities blend towards the one
+//!   combined value `L_c = (ξ² + η² + (φ f4/f3)²) / (ξ²/L1 + η²/L2 + (φ f4/f3)²/L3)`, `f3 = 8a/3`,
 //!   `f4 = π a²/4`, with weight `w = min(1, f/3)`, `f = √((ξ² + η²)/(ξc² + ηc²))`,
 //!   `ξc = μN/(G c² C11)`, `ηc = μN/(G c² C22)`. In full slip the force direction then
 //!   follows the creepage direction as in the exact theory. (CONTACT v24's `simpflex` also
-//!   puts φ in f, mixing units; DESIGN.md keeps the dimensionally clean form used here.)
+//!   puts φ in f, mixing units; docs/design.md keeps the dimensionally clean form used
+//!   here.)
 
 use crate::creepage::{Creepage, TangentialForce};
 use crate::error::{Result, invalid};

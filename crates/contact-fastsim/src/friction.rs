@@ -4,7 +4,7 @@
 //! `μ = μ_s (1 − λ exp(−κ / γ_tot))`: μ_s at vanishing slip, falling to `μ_s (1 − λ)` at
 //! large slip; κ is the characteristic creepage.
 //!
-//! The paper leaves open (assumptions made here, after DESIGN.md):
+//! The paper leaves open (assumptions made here, as docs/design.md states them):
 //! - how the creepages combine: `γ_tot = √(γx² + γy² + (a γsp)²)`, the spin creepage made
 //!   dimensionless by the semi-axis a in the rolling direction;
 //! - how μ enters FASTSIM: as the coefficient of the traction bound, uniform over the patch

@@ -2,7 +2,7 @@
 //!
 //! # Model
 //! One contact point at a time, in its contact frame (x rolling direction, y lateral, z the
-//! normal from the wheel into the rail; DESIGN.md):
+//! normal from the wheel into the rail; docs/design.md):
 //!
 //! 1. **Hertz** ([`hertz`]): the contact ellipse (semi-axes a along x, b), approach δ, peak
 //!    pressure and the linearised normal stiffness `k_H = 3N/(2δ)` from the principal radii of

@@ -1,5 +1,5 @@
 //! `squeal sweep`, `mobility`, `validate`, `schema` and `damping` end to end on a small
-//! scenario: the file contract of DESIGN.md, provenance, and one-line errors.
+//! scenario: the file contract of docs/design.md, provenance, and one-line errors.
 
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};

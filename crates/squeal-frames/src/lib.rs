@@ -15,11 +15,12 @@
 //! `q(r) = T(r) q(0)` with `T(r) = [[I, −[r×]], [0, I]]`. Expressed in the contact axes,
 //! `q_k = A_k T(r_k) q(0)`, `A_k = blockdiag(R_k, R_k)` with the contact axes as the rows of
 //! R_k. By duality a force at r_k transfers to 0 through the transpose, hence for a
-//! mobility matrix at 0: `Y_kl = A_k T(r_k) Y_0 T(r_l)ᵀ A_lᵀ` (DESIGN.md, loop step 1).
+//! mobility matrix at 0: `Y_kl = A_k T(r_k) Y_0 T(r_l)ᵀ A_lᵀ` (docs/design.md, "The loop", step 1).
 //! [`ContactPoint::selector`] is the 4×6 matrix made of rows 1, 2, 3, 6 of `A_k T(r_k)`.
 //!
 //! Source: the paper's Sect. 3 ("direct and transfer mobilities at these locations are
-//! calculated by means of rigid translations and rotations") with the axes of DESIGN.md.
+//! calculated by means of rigid translations and rotations") with the axes of
+//! docs/design.md.
 //! Assumption: the wheel (or rail) between 0 and the contact point moves as a rigid body.
 //!
 //! # Example

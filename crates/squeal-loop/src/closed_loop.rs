@@ -14,7 +14,7 @@
 //!
 //! the same K, H and k_H as the open loop. Its eigenvalues s = σ + iω_d give the growth rate σ
 //! (1/s) of each closed-loop mode: σ > 0 is an instability. This is the independent check of
-//! the open-loop criterion (DESIGN.md validation rung 4) and, for rigid-track scenarios, an
+//! the open-loop criterion (docs/design.md validation rung 4) and, for rigid-track scenarios, an
 //! output users want. The wheel's residual flexibility, if any, is not included.
 //!
 //! # Normally constrained wheel

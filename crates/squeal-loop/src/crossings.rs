@@ -1,4 +1,5 @@
-//! Where the open-loop eigenvalue loci cross the real axis beyond +1 (DESIGN.md step 6).
+//! Where the open-loop eigenvalue loci cross the real axis beyond +1 (docs/design.md,
+//! "The loop", step 6).
 //!
 //! A frequency at which an eigenvalue λ_j(ω) of G(ω) is real and greater than one is a
 //! possible squeal frequency (generalised Nyquist criterion, positive feedback; paper

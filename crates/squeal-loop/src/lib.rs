@@ -1,7 +1,7 @@
 //! The squeal loop: scenario model, assembly of the one- or two-contact loop, open-loop
 //! eigenvalues, instability detection and the Monte Carlo over uncertain contact conditions.
 //!
-//! # Model (the paper's Sect. 3, Eq. 3.1–3.9; DESIGN.md "The loop")
+//! # Model (the paper's Sect. 3, Eq. 3.1–3.9; docs/design.md "The loop")
 //! At the contacts, in contact-frame DOFs (x, y, z, spin) per contact, the sliding
 //! velocities and the forces the rail exerts on the wheel are related by the summed
 //! mobility `Y = Y^W + Y^R + Y^C` (wheel modes, rail, Hertz springs `iω/k_H`). The normal

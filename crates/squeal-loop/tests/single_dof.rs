@@ -1,4 +1,4 @@
-//! The single-DOF check of DESIGN.md: one lateral wheel mode, rigid rail, one contact at
+//! The single-DOF check of docs/design.md: one lateral wheel mode, rigid rail, one contact at
 //! θ = 0, pure lateral creepage in full slip. Then G(ω_n) = K_yy φ²/(2ζω_n) is real, and the
 //! wheel squeals at ω_n exactly when it exceeds one.
 

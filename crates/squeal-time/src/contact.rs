@@ -1,7 +1,7 @@
 //! One contact in the time domain: Hertz normal force and FASTSIM tangential force on the
 //! instantaneous approach and creepages, or their linearisation.
 //!
-//! # Model (DESIGN.md: forces on the wheel, sliding velocity = wheel − rail, F₃ = −N)
+//! # Model (docs/design.md: forces on the wheel, sliding velocity = wheel − rail, F₃ = −N)
 //! With the relative normal displacement Δu₃ (wheel minus rail along z_k, positive into the
 //! rail) and the relative velocities Δv = (Δv_x, Δv_y, Δω_z) at the contact:
 //!

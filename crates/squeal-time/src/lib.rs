@@ -9,7 +9,7 @@
 //! the same rail (`track-mobility`, fitted by a causal rational model), the same Hertz and
 //! FASTSIM contact laws (`contact-fastsim`) at the same steady state.
 //!
-//! # Model (DESIGN.md frames and signs: forces on the wheel, sliding = wheel − rail)
+//! # Model (docs/design.md frames and signs: forces on the wheel, sliding = wheel − rail)
 //! ```text
 //! wheel   q̈_m + 2ζ_mω_m q̇_m + ω_m² q_m = ψ_mᵀ (F − F₀)                  (M modes)
 //! rail    ẋ_p = a_p x_p + r,  u_r = Σ R_p x_p,  v_r = Σ R_p a_p x_p + Y_∞ r,  r = −Sᵀ(F − F₀)

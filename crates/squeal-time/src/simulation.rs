@@ -1,6 +1,6 @@
 //! The wheel/rail/contact system of one case integrated in time.
 //!
-//! # Equations (DESIGN.md frames and signs)
+//! # Equations (docs/design.md, "Frames, DOFs and signs")
 //! Wheel: M mass-normalised modes, contact-frame shapes ψ_m (8 DOFs `x y z s` per contact),
 //! `q̈_m + 2ζ_mω_m q̇_m + ω_m² q_m = ψ_m · (F − F₀)`: the steady forces F₀ are carried by
 //! the steady (quasi-static) deflection, the modes carry the vibration. Rail: the fitted

@@ -52,7 +52,7 @@ fn single_mode_grows_and_decays_at_the_closed_loop_rate() {
         let (input, _) = probe.nominal().unwrap();
         let study = Study::new(&probe).unwrap();
         let k = study.model(&input).unwrap().active()[0].linearisation.k[1][1];
-        // K_yy φ²/(2ζω) = ratio (DESIGN.md single-DOF check); a small normal component adds
+        // K_yy φ²/(2ζω) = ratio (docs/design.md single-DOF check); a small normal component adds
         // the Hertz spring and H to the loop.
         let phi = (ratio * 2.0 * 2e-3 * 2.0 * PI * 1420.0 / k).sqrt();
         let s = load(&scenario(

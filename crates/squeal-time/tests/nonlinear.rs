@@ -9,7 +9,7 @@ use squeal_time::{Simulation, SimulationParams, TimeDomain};
 use std::f64::consts::PI;
 
 /// One lateral mode at 1420 Hz, ζ = 2e-3, on a tread contact in full lateral slip, with the
-/// loop gain K_yy φ²/(2ζω) = `ratio` (DESIGN.md's single-DOF case).
+/// loop gain K_yy φ²/(2ζω) = `ratio` (the single-DOF case of docs/design.md).
 fn single_mode(ratio: f64, track: serde_json::Value) -> Scenario {
     let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);
     let probe = load(&scenario(

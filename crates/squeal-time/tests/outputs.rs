@@ -24,7 +24,7 @@ fn a_weighting_matches_iec_61672_table() {
     }
 }
 
-/// The single-mode case of DESIGN.md at twice the threshold, nonlinear, 0.8 s: a limit
+/// The single-mode case of docs/design.md at twice the threshold, nonlinear, 0.8 s: a limit
 /// cycle at 1420 Hz.
 fn limit_cycle() -> (Scenario, Simulation) {
     let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);

@@ -1,7 +1,7 @@
 //! The 6x6 rail mobility at the rail reference point and its transfer to contact points.
 //!
 //! Reference point: top of the head on the head centre line, under the wheel's nominal
-//! contact point 0; axes of DESIGN.md (x forward, y right, z down), DOFs `ux uy uz rx ry rz`.
+//! contact point 0; axes of docs/design.md (x forward, y right, z down), DOFs `ux uy uz rx ry rz`.
 //! The sub-models are uncoupled in their own reference points and meet through rigid
 //! transfers (squeal-frames, `Y_ref = T(r) Y_b T(r)^T`, `r` the head top relative to the
 //! sub-model's point):

@@ -1,7 +1,7 @@
 //! Cross-section properties computed from a polygonal outline of a rail profile.
 //!
 //! Coordinates are `(y, z)` in m: `y` lateral (to the right), `z` DOWNWARD from the top of
-//! the head on its centre line, as the global axes of DESIGN.md.
+//! the head on its centre line, as the global axes of docs/design.md.
 //!
 //! * Area, centroid, second moments and product of inertia: exact for the polygon, by
 //!   Green's theorem (e.g. Bourke, "Calculating the area and centroid of a polygon", 1988;

@@ -23,9 +23,9 @@
 //! published 60E1 numbers. Expect a few per cent on A and I and about 10 % on J.
 //!
 //! Shear coefficients: 0.4 vertical (Thompson, Railway Noise and Vibration, 2009, Table 3.1,
-//! UIC60) and 0.5 lateral (DESIGN.md example; no published value found), assumed for every
-//! section. The `polar_moment_m4` key is about the centroid (`I_v + I_l`); the torsion model
-//! adds `A e^2` for the offset `e` between centroid and shear centre.
+//! UIC60) and 0.5 lateral (the example of docs/design.md; no published value found), assumed
+//! for every section. The `polar_moment_m4` key is about the centroid (`I_v + I_l`); the
+//! torsion model adds `A e^2` for the offset `e` between centroid and shear centre.
 
 use serde::{Deserialize, Serialize};
 

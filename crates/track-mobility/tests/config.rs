@@ -1,4 +1,4 @@
-//! Scenario keys: the DESIGN.md example, defaults, overrides and validation errors.
+//! Scenario keys: the example of docs/design.md, defaults, overrides and validation errors.
 // Numbers given in the scenario must reach the model unchanged: exact comparison is the check.
 #![allow(clippy::float_cmp)]
 

@@ -1,5 +1,5 @@
 //! Closed forms and residue sums against numerical wavenumber integration of the same
-//! equations (DESIGN.md validation ladder, rung 3).
+//! equations (docs/design.md, "Validation ladder", rung 3).
 
 mod common;
 

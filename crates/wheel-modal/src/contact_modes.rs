@@ -1,8 +1,9 @@
 //! Mode shapes transferred once to the contact points, and the fast contact-frame mobility.
 //!
-//! A rigid transfer is linear, so transferring the mobility matrix (DESIGN.md, loop step 1,
-//! `Y_kl = S_k Y_0 S_l^T` with `S_k` = [`squeal_frames::ContactPoint::selector`]) is the
-//! same as transferring every mode shape, `psi_m = [S_1 phi_m; S_2 phi_m]`, and summing
+//! A rigid transfer is linear, so transferring the mobility matrix (docs/design.md, "The
+//! loop", step 1, `Y_kl = S_k Y_0 S_l^T` with `S_k` =
+//! [`squeal_frames::ContactPoint::selector`]) is the same as transferring every mode shape,
+//! `psi_m = [S_1 phi_m; S_2 phi_m]`, and summing
 //! ```text
 //! Y_ij(w) = sum_m h_m(w) psi_im psi_jm [+ i w (S C S^T)_ij],
 //! h_m(w) = i w / (w_m^2 - w^2 + 2 i zeta_m w_m w).

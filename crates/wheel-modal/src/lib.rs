@@ -8,7 +8,7 @@
 //! them to the tread and flange contact points "by means of rigid translations and
 //! rotations". With mass-normalised real modes phi_m (shape at point 0, DOFs
 //! `ux uy uz rx ry rz`, wheel frame x forward, y lateral, z down), viscous modal damping
-//! zeta_m and time dependence `exp(+i w t)` (DESIGN.md):
+//! zeta_m and time dependence `exp(+i w t)` (docs/design.md):
 //! ```text
 //! Y_0(w) = sum_m i w phi_m phi_m^T / (w_m^2 - w^2 + 2 i zeta_m w_m w)  + i w C      (6x6)
 //! Y_kl(w) = S_k Y_0(w) S_l^T = sum_m h_m(w) psi_km psi_lm^T + i w S_k C S_l^T    (4x4 blocks)

@@ -1,6 +1,6 @@
 //! Modal synthesis of the 6x6 mobility at point 0.
 //!
-//! With mass-normalised modes and `exp(+i w t)` (DESIGN.md), a unit force `F_j` at point 0
+//! With mass-normalised modes and `exp(+i w t)` (docs/design.md), a unit force `F_j` at point 0
 //! drives mode m as `q_m'' + 2 zeta_m w_m q_m' + w_m^2 q_m = phi_jm F_j`, so the velocity
 //! `i w phi_im q_m` gives
 //! ```text

@@ -4,7 +4,7 @@
 //! family label, its number of nodal diameters n, for n >= 1 which member of the
 //! degenerate (cos, sin) pair it is, and its mass-normalised shape at the nominal contact
 //! point 0: `[ux, uy, uz, rx, ry, rz]` in m/sqrt(kg) and rad/(m sqrt(kg)), wheel frame
-//! (x forward, y lateral, z down; DESIGN.md). An optional residual flexibility matrix at
+//! (x forward, y lateral, z down; docs/design.md). An optional residual flexibility matrix at
 //! point 0 stands for the modes above the modal band (added to the mobility as `i w C`).
 //!
 //! Every constructor validates, so a [`WheelModel`] in hand is always a valid one.

@@ -157,7 +157,7 @@ impl SectionField {
     }
 
     /// The 3-D displacement, wheel-frame components, at the wheel-frame point `x` (relative
-    /// to point 0), of the given member; straight from the definitions of DESIGN.md and the
+    /// to point 0), of the given member; straight from the definitions of docs/design.md and the
     /// brief, with the section origin at `-R z - z0 s y`.
     fn displacement(&self, member: Option<Member>, x: [f64; 3], z0: f64, s: f64) -> [f64; 3] {
         let d = [x[0], x[1] + z0 * s, x[2] + R];

@@ -3,7 +3,7 @@
 //!
 //! Each locus is one eigenvalue `lambda_j(w)` of the open-loop matrix `G(w)` traced over
 //! frequency, drawn as a polyline of `(Re lambda, Im lambda)`. The criterion (generalised
-//! Nyquist with positive feedback, DESIGN.md "The loop" step 6): a locus that crosses the
+//! Nyquist with positive feedback, docs/design.md "The loop" step 6): a locus that crosses the
 //! real axis to the right of +1, i.e. through the highlighted segment (1, inf), marks a
 //! possible squeal frequency. The +1 point is marked, the segment is drawn thick and
 //! translucent red, and the refined crossings are dots (labelled, e.g. with their

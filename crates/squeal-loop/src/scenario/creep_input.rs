@@ -8,7 +8,7 @@ use contact_fastsim::{ContactLaw, Creepage, FrictionModel};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-/// `squeal creep` input (DESIGN.md): the keys of a scenario contact, with the load in N and
+/// `squeal creep` input (docs/design.md): the keys of a scenario contact, with the load in N and
 /// the rolling speed. An optional `angle_deg` (default 0) is the contact angle used for the
 /// wheel's rolling-direction curvature cos(θ)/r, as in a scenario.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
