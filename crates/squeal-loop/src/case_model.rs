@@ -135,7 +135,7 @@ impl<'a> CaseModel<'a> {
         }
         let points: Vec<ContactPoint> = active.iter().map(|a| a.point).collect();
         let wheel_modes = ContactModes::new(wheel, &points)
-            .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
+            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         let mut selectors = [[0.0; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
         for (k, p) in points.iter().enumerate() {
             for (r, row) in p.selector().iter().enumerate() {
@@ -197,13 +197,11 @@ impl<'a> CaseModel<'a> {
         let mut wheel = zero;
         self.wheel
             .mobility(omega, &mut wheel)
-            .map_err(|e| crate::error::invalid("wheel.modal_model", e.to_string()))?;
+            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         let rail = match &self.rail {
             None => zero,
             Some(table) => {
-                let y0 = table
-                    .eval(omega)
-                    .map_err(|e| crate::error::invalid("track", e.to_string()))?;
+                let y0 = table.eval(omega)?;
                 congruence(&self.selectors, &y0, &self.selectors)
             }
         };

@@ -1,5 +1,5 @@
 //! State-space views of a modal wheel on a rigid rail: the closed-loop poles (growth rates)
-//! and the poles of the normally constrained wheel (grid seeds for the sweep).
+//! and the poles of the normally constrained wheel (grid seeds for the frequency scan).
 //!
 //! # Closed loop (rigid rail)
 //! Modal coordinates q (mass-normalised, M modes) with the contact-frame shapes Φ split into
@@ -14,7 +14,7 @@
 //!
 //! the same K, H and k_H as the open loop. Its eigenvalues s = σ + iω_d give the growth rate σ
 //! (1/s) of each closed-loop mode: σ > 0 is an instability. This is the independent check of
-//! the open-loop criterion (DESIGN.md validation rung 4) and, for rigid-track scenarios, an
+//! the open-loop criterion (docs/design.md validation rung 4) and, for rigid-track scenarios, an
 //! output users want. The wheel's residual flexibility, if any, is not included.
 //!
 //! # Normally constrained wheel
@@ -66,9 +66,9 @@ const T: [usize; 3] = [0, 1, 3];
 const HELD: f64 = 1e-3;
 
 /// Poles of the wheel held normally by the Hertz springs (undamped frequencies; damping
-/// projected on the modes), for seeding the sweep. Only modes the springs stiffen by more
-/// than [`HELD`] take part; the others keep their natural frequencies, which are seeded
-/// anyway.
+/// projected on the modes), for seeding the frequency scan. Only modes the springs stiffen
+/// by more than [`HELD`] take part; the others keep their natural frequencies, which are
+/// seeded anyway.
 pub fn constrained_poles(case: &CaseModel) -> Vec<Pole> {
     let m = modal(case);
     let kh = hertz(case);

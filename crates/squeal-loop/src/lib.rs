@@ -1,7 +1,7 @@
 //! The squeal loop: scenario model, assembly of the one- or two-contact loop, open-loop
 //! eigenvalues, instability detection and the Monte Carlo over uncertain contact conditions.
 //!
-//! # Model (the paper's Sect. 3, Eq. 3.1–3.9; DESIGN.md "The loop")
+//! # Model (the paper's Sect. 3, Eq. 3.1–3.9; docs/design.md "The loop")
 //! At the contacts, in contact-frame DOFs (x, y, z, spin) per contact, the sliding
 //! velocities and the forces the rail exerts on the wheel are related by the summed
 //! mobility `Y = Y^W + Y^R + Y^C` (wheel modes, rail, Hertz springs `iω/k_H`). The normal
@@ -49,23 +49,22 @@ mod crossings;
 mod damping_design;
 mod eig_small;
 mod error;
-mod monte_carlo;
 mod occurrence;
 mod open_loop;
 pub mod scenario;
+mod study;
 
 pub use analysis::{AnalysisParams, CaseAnalysis, ModeParticipation, UnstableFrequency, analyse};
 pub use case_model::{
     ActiveContact, CaseInput, CaseModel, ContactInput, StackedSelectors, total_mobility,
 };
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
-pub use crossings::{Crossing, Pole, SweepOutcome, SweepParams, loci, sweep};
+pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
 pub use damping_design::{
     DampingOutcome, SearchParams, apply_multipliers, occurrence_per_mode, search_multipliers,
 };
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
-pub use monte_carlo::{CaseRecord, Study};
 pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,
     mode_occurrence, tone_occurrence,
@@ -73,3 +72,4 @@ pub use occurrence::{
 pub use open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
 };
+pub use study::{CaseRecord, Study};

@@ -1,7 +1,7 @@
 //! The 6x6 rail mobility at the rail reference point and its transfer to contact points.
 //!
 //! Reference point: top of the head on the head centre line, under the wheel's nominal
-//! contact point 0; axes of DESIGN.md (x forward, y right, z down), DOFs `ux uy uz rx ry rz`.
+//! contact point 0; axes of docs/design.md (x forward, y right, z down), DOFs `ux uy uz rx ry rz`.
 //! The sub-models are uncoupled in their own reference points and meet through rigid
 //! transfers (squeal-frames, `Y_ref = T(r) Y_b T(r)^T`, `r` the head top relative to the
 //! sub-model's point):
@@ -32,9 +32,9 @@ use crate::vertical::BeamTheory;
 /// Which lateral/torsion model to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LateralModel {
-    /// Rigid cross-section: lateral bending + torsion with warping ([`crate::lateral`]).
+    /// Rigid cross-section: lateral bending + torsion with warping ([`crate::LateralBeam`]).
     OneBeam,
-    /// Head and foot beams coupled by the flexible web ([`crate::web`]) when the section
+    /// Head and foot beams coupled by the flexible web ([`crate::TwoBeam`]) when the section
     /// has parts (built-in sections whose lateral numbers were not overridden); falls back
     /// to `OneBeam` otherwise ([`uses_web_model`] tells which).
     #[default]

@@ -1,8 +1,7 @@
-//! Scenario keys: the DESIGN.md example, defaults, overrides and validation errors.
+//! Scenario keys: the example of docs/design.md, defaults, overrides and validation errors.
 // Numbers given in the scenario must reach the model unchanged: exact comparison is the check.
 #![allow(clippy::float_cmp)]
 
-use track_mobility::config::*;
 use track_mobility::*;
 
 const DESIGN_EXAMPLE: &str = r#"{ "model": "continuous",
