@@ -1,9 +1,14 @@
-//! The figures each command writes: results turned into the plain data `figures` draws.
+//! The figures each command writes: results turned into the plain data `squeal_figures`
+//! draws, written next to the command's other files.
 
-use crate::figures::{self, Crossing, Format, Line, Marker, Quad, Series, SquealDot};
+use squeal_figures::{
+    self as figures, CaseHistory, ContactHistory, Crossing, Format, Line, Marker, Quad, Series,
+    SquealDot, WheelSpectrogram,
+};
 use anyhow::Result;
 use num_complex::Complex64 as C;
 use squeal_loop::{CaseModel, CaseRecord, ContactMatrix, UnstableFrequency, bin_occurrence};
+use squeal_time::{Simulation, SpectrogramParams};
 use std::path::{Path, PathBuf};
 
 /// SVG for reading, PNG for reports.
@@ -97,11 +102,7 @@ pub fn sweep(
         },
     )?;
     // 1 % wide bands: narrow enough to tell 1420 from 1550 Hz.
-    let (lo, hi) = (grid_hz[0], grid_hz[grid_hz.len() - 1]);
-    let n = ((hi / lo).ln() / 1.01f64.ln()).ceil() as i32;
-    let bands: Vec<[f64; 2]> = (0..n)
-        .map(|i| [lo * 1.01f64.powi(i), lo * 1.01f64.powi(i + 1)])
-        .collect();
+    let bands = figures::constant_ratio_bands(grid_hz[0], grid_hz[grid_hz.len() - 1], 1.01);
     let fraction: Vec<f64> = bin_occurrence(records, &bands)
         .into_iter()
         .map(|(_, f)| f)
@@ -254,7 +255,7 @@ pub fn loci(
             label: l,
         })
         .collect();
-    figures::loci(
+    Ok(figures::loci(
         &out.join("loci"),
         &FORMATS,
         &figures::Loci {
@@ -263,7 +264,7 @@ pub fn loci(
             crossings: &marks,
             ..Default::default()
         },
-    )
+    )?)
 }
 
 /// The wheel section's mesh, and a few mode shapes drawn on it.
@@ -321,6 +322,58 @@ pub fn wheel_fe(
                 ..Default::default()
             },
         )?);
+    }
+    Ok(written)
+}
+
+/// The figures of one simulated case: contact forces and wheel velocities against time, and
+/// the spectrograms of the axial and radial wheel velocity at point 0 (the paper's Fig. 2).
+pub fn simulation(dir: &Path, label: &str, sim: &Simulation) -> Result<Vec<PathBuf>> {
+    let t: Vec<f64> = sim.samples.iter().map(|s| s.time_s).collect();
+    let per_contact = |f: &dyn Fn(&squeal_time::ContactSample) -> f64| -> Vec<Vec<f64>> {
+        (0..sim.contacts.len())
+            .map(|k| sim.samples.iter().map(|s| f(&s.contacts[k])).collect())
+            .collect()
+    };
+    let normal = per_contact(&|c| c.normal_n);
+    let lateral = per_contact(&|c| c.tangential[1]);
+    let velocity = per_contact(&|c| c.wheel_velocity[1]);
+    let contacts: Vec<ContactHistory> = sim
+        .contacts
+        .iter()
+        .enumerate()
+        .map(|(k, c)| ContactHistory {
+            name: &c.name,
+            normal_force_n: &normal[k],
+            lateral_force_n: &lateral[k],
+            lateral_velocity_m_s: &velocity[k],
+        })
+        .collect();
+    let mut written = figures::case_time_history(
+        &dir.join("time-history"),
+        &FORMATS,
+        &CaseHistory {
+            label,
+            time_s: &t,
+            contacts: &contacts,
+        },
+    )?;
+    let sg = sim.spectrogram(&SpectrogramParams::default());
+    if sg.time_s.len() >= 2 {
+        for (component, levels) in [("axial", &sg.axial_db), ("radial", &sg.radial_db)] {
+            let flat: Vec<f64> = levels.iter().flatten().copied().collect();
+            written.extend(figures::wheel_spectrogram(
+                &dir.join(format!("spectrogram-{component}")),
+                &FORMATS,
+                &WheelSpectrogram {
+                    label,
+                    component,
+                    time_s: &sg.time_s,
+                    frequency_hz: &sg.frequency_hz,
+                    level_db: &flat,
+                },
+            )?);
+        }
     }
     Ok(written)
 }

@@ -49,6 +49,7 @@ mod crossings;
 mod damping_design;
 mod eig_small;
 mod error;
+mod frequency_grid;
 mod monte_carlo;
 mod occurrence;
 mod open_loop;
@@ -63,6 +64,7 @@ pub use damping_design::{
 };
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
+pub use frequency_grid::frequency_grid;
 pub use monte_carlo::{CaseRecord, Study};
 pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,

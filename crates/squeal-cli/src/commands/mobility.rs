@@ -29,7 +29,8 @@ pub fn run(args: &Args) -> Result<()> {
     let (input, _) = scenario.nominal()?;
     let model = study.model(&input)?;
     let wheel_ref = PointMobility::new(&scenario.wheel);
-    let grid = frequency_grid(scenario, args.points.max(2));
+    let band = scenario.file.frequency_hz;
+    let grid = squeal_loop::frequency_grid(band.min, band.max, args.points, scenario.wheel.modes());
     let dofs = 4 * model.active().len();
     let names: Vec<&str> = model
         .active()
@@ -122,23 +123,4 @@ pub fn run(args: &Args) -> Result<()> {
         path.display()
     );
     Ok(())
-}
-
-/// A logarithmic grid plus each wheel mode's half-power band (f (1 ± ζ)), sorted.
-pub(crate) fn frequency_grid(s: &squeal_loop::scenario::Scenario, points: usize) -> Vec<f64> {
-    let (lo, hi) = (s.file.frequency_hz.min, s.file.frequency_hz.max);
-    let mut g: Vec<f64> = (0..points)
-        .map(|i| lo * (hi / lo).powf(i as f64 / (points - 1) as f64))
-        .collect();
-    for m in s.wheel.modes() {
-        for k in [-1.0, 0.0, 1.0] {
-            let f = m.frequency_hz * (1.0 + k * m.damping_ratio);
-            if f > lo && f < hi {
-                g.push(f);
-            }
-        }
-    }
-    g.sort_by(f64::total_cmp);
-    g.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * *b);
-    g
 }

@@ -10,7 +10,6 @@
 //! tone of each, its amplitude and level, and the tones grouped over the cases. Every JSON
 //! file records the scenario, its SHA-256, the program version and the seed.
 
-use crate::figures::{self, Axis, Heatmap, Panel, Series, TimeSeries};
 use crate::{plots, progress, scenario_source};
 use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
@@ -201,7 +200,7 @@ pub fn run(args: &Args) -> Result<()> {
             &report_params,
         )?;
         if !args.no_figures {
-            figures_of_case(&dir, &label, &sim)?;
+            plots::simulation(&dir, &label, &sim)?;
         }
         rows.push((*case, report));
     }
@@ -381,83 +380,4 @@ fn cases_csv(rows: &[(Option<usize>, CaseReport)]) -> String {
         );
     }
     s
-}
-
-/// One series per contact with its label.
-fn labelled<'a>(data: &'a [Vec<f64>], labels: &'a [String], t: &'a [f64]) -> Vec<Series<'a>> {
-    data.iter()
-        .zip(labels)
-        .map(|(y, n)| Series {
-            label: n,
-            x: t,
-            y,
-            ..Default::default()
-        })
-        .collect()
-}
-
-/// The figures of one case: contact forces and wheel velocities against time, and the
-/// spectrograms of the axial and radial wheel velocity at point 0 (the paper's Fig. 2).
-fn figures_of_case(dir: &Path, label: &str, sim: &Simulation) -> Result<Vec<PathBuf>> {
-    let t: Vec<f64> = sim.samples.iter().map(|s| s.time_s).collect();
-    let names: Vec<&str> = sim.contacts.iter().map(|c| c.name.as_str()).collect();
-    let per_contact = |f: &dyn Fn(&squeal_time::ContactSample) -> f64| -> Vec<Vec<f64>> {
-        (0..names.len())
-            .map(|k| sim.samples.iter().map(|s| f(&s.contacts[k])).collect())
-            .collect()
-    };
-    let normal = per_contact(&|c| c.normal_n / 1e3);
-    let lateral = per_contact(&|c| c.tangential[1] / 1e3);
-    let velocity = per_contact(&|c| c.wheel_velocity[1]);
-    let tag = |q: &str| -> Vec<String> { names.iter().map(|n| format!("{q} {n}")).collect() };
-    let (ln, ll, lv) = (tag("N"), tag("Fy"), tag("vy"));
-    let (sn, sl, sv) = (
-        labelled(&normal, &ln, &t),
-        labelled(&lateral, &ll, &t),
-        labelled(&velocity, &lv, &t),
-    );
-    let panels = [
-        Panel {
-            y: Axis::linear("Normal force (kN)"),
-            series: &sn,
-        },
-        Panel {
-            y: Axis::linear("Lateral force (kN)"),
-            series: &sl,
-        },
-        Panel {
-            y: Axis::linear("Lateral wheel velocity (m/s)"),
-            series: &sv,
-        },
-    ];
-    let title = format!("Time history, {label}");
-    let mut written = figures::time_series(
-        &dir.join("time-history"),
-        &plots::FORMATS,
-        &TimeSeries {
-            title: &title,
-            panels: &panels,
-            ..Default::default()
-        },
-    )?;
-    let sg = sim.spectrogram(&SpectrogramParams::default());
-    if sg.time_s.len() >= 2 {
-        for (part, levels) in [("axial", &sg.axial_db), ("radial", &sg.radial_db)] {
-            let flat: Vec<f64> = levels.iter().flatten().copied().collect();
-            let title = format!("Wheel vibration at the nominal contact point, {part}, {label}");
-            written.extend(figures::heatmap(
-                &dir.join(format!("spectrogram-{part}")),
-                &plots::FORMATS,
-                &Heatmap {
-                    title: &title,
-                    time_s: &sg.time_s,
-                    frequency_hz: &sg.frequency_hz,
-                    level_db: &flat,
-                    level_label: "Velocity level (dB re 1e-9 m/s)",
-                    ..Default::default()
-                },
-            )?);
-        }
-    }
-    Ok(written)
 }

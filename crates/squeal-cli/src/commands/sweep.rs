@@ -64,7 +64,8 @@ pub fn run(args: &Args) -> Result<()> {
     if !args.no_figures {
         let (input, _) = scenario.nominal()?;
         let model = study.model(&input)?;
-        let grid = crate::commands::mobility::frequency_grid(scenario, 800);
+        let band = scenario.file.frequency_hz;
+        let grid = squeal_loop::frequency_grid(band.min, band.max, 800, scenario.wheel.modes());
         plots::sweep(
             &args.input.out,
             &scenario.file.name,

@@ -11,7 +11,7 @@ use super::geometry::decimate_min_max;
 use super::output::{Canvas, Figure, Format, render};
 use super::series::{Curve, Series, curves, extent};
 use super::validate;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -70,7 +70,7 @@ impl Prepared {
     fn new(fig: &TimeSeries) -> Result<Self> {
         validate::text("title", fig.title)?;
         if !(1..=MAX_PANELS).contains(&fig.panels.len()) {
-            bail!(
+            reject!(
                 "panels has {} entries: allowed 1..={MAX_PANELS}",
                 fig.panels.len()
             );

@@ -3,11 +3,11 @@
 //! plotters is built without its system-font support (`ttf`, which links fontconfig and
 //! freetype through font-kit): text is measured and rasterised by `ab_glyph` from the font
 //! file shipped in `assets/fonts/` (licence beside it). Embedding the bytes with
-//! `include_bytes!` makes the program independent of the working directory and of the fonts
+//! `include_bytes!` makes the figures independent of the working directory and of the fonts
 //! installed on the machine. SVG files name the family `sans-serif`; the viewer picks its own
 //! sans-serif face, laid out with DejaVu's metrics.
 
-use anyhow::{Result, anyhow};
+use crate::error::{Error, Result};
 use plotters::style::{FontStyle, register_font};
 use std::sync::OnceLock;
 
@@ -15,7 +15,7 @@ use std::sync::OnceLock;
 pub(crate) const FAMILY: &str = "sans-serif";
 
 /// DejaVu Sans (Bitstream Vera licence, `assets/fonts/LICENSE-DejaVu.txt`).
-static DEJAVU_SANS: &[u8] = include_bytes!("../../../../assets/fonts/DejaVuSans.ttf");
+static DEJAVU_SANS: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 
 /// Registers the embedded font once per process (later calls return the first outcome).
 pub(crate) fn register() -> Result<()> {
@@ -25,9 +25,8 @@ pub(crate) fn register() -> Result<()> {
     if ok {
         Ok(())
     } else {
-        Err(anyhow!(
-            "the embedded font assets/fonts/DejaVuSans.ttf ({} bytes) is not a valid TrueType file",
-            DEJAVU_SANS.len()
-        ))
+        Err(Error::Font {
+            bytes: DEJAVU_SANS.len(),
+        })
     }
 }

@@ -3,7 +3,7 @@
 use super::axis::Scale;
 use super::colour::series_colour;
 use super::validate;
-use anyhow::Result;
+use crate::error::{Result, reject};
 use plotters::style::RGBColor;
 
 /// How a curve is stroked.
@@ -57,7 +57,7 @@ pub(crate) fn curves(
     first_colour: usize,
 ) -> Result<Vec<Curve>> {
     if series.is_empty() {
-        anyhow::bail!("{what} is empty: a figure needs at least one curve");
+        reject!("{what} is empty: a figure needs at least one curve");
     }
     series
         .iter()

@@ -1,31 +1,22 @@
-//! Wall-clock cost of the figures at realistic sizes (a measurement, not a check: run with
-//! `cargo test -p squeal-cli --release -- --ignored --nocapture figure_timings`; figures are
-//! recorded in docs/performance.md). criterion cannot reach a binary crate's modules, hence
-//! an ignored test.
+//! Wall-clock cost of the figures at realistic sizes, each written as SVG and as PNG to a
+//! scratch folder: the paper's study overview (450 cases), a noise-like spectrogram (the
+//! worst case for the SVG: no equal-colour runs to merge) and one second of a 100 kHz
+//! signal (the worst case for the PNG: a full-height stroke per pixel column).
+#![allow(missing_docs)]
 
-use super::test_support::out_dir;
-use super::*;
+use criterion::{Criterion, criterion_group, criterion_main};
+use squeal_figures::{
+    Axis, Format, Heatmap, Line, Panel, Series, SquealDot, SquealDots, TimeSeries, heatmap,
+    squeal_dots_over_mobility, time_series,
+};
 use std::path::Path;
-use std::time::Instant;
 
 /// A figure written to a base path in the given formats.
-type Write<'a> = &'a dyn Fn(&Path, &[Format]);
+type Write<'a> = Box<dyn Fn(&Path, &[Format]) + 'a>;
 
-/// Best of `runs` wall-clock times of `f`, ms.
-fn best_ms(runs: usize, f: impl Fn()) -> f64 {
-    (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed().as_secs_f64() * 1e3
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
-#[test]
-#[ignore = "timing measurement; run with --ignored --nocapture"]
-fn figure_timings() {
-    let dir = out_dir("timing");
+fn figures(c: &mut Criterion) {
+    let dir = std::env::temp_dir().join(format!("squeal-figures-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
     let base = dir.join("fig");
     // The paper's study: 450 cases, ~3 unstable frequencies each, mobility at 2000 frequencies.
     let f: Vec<f64> = (0..2000).map(|i| 100.0 + 2.45 * f64::from(i)).collect();
@@ -100,22 +91,38 @@ fn figure_timings() {
     let cases: [(&str, Write); 3] = [
         (
             "squeal_dots_over_mobility (1350 dots, 2 x 2000 points)",
-            &|b, fm| {
+            Box::new(|b, fm| {
                 squeal_dots_over_mobility(b, fm, &fig4).unwrap();
-            },
+            }),
         ),
-        ("heatmap (200 x 512 cells)", &|b, fm| {
-            heatmap(b, fm, &spec).unwrap();
-        }),
-        ("time_series (100 000 samples)", &|b, fm| {
-            time_series(b, fm, &signal).unwrap();
-        }),
+        (
+            "heatmap (200 x 512 cells)",
+            Box::new(|b, fm| {
+                heatmap(b, fm, &spec).unwrap();
+            }),
+        ),
+        (
+            "time_series (100 000 samples)",
+            Box::new(|b, fm| {
+                time_series(b, fm, &signal).unwrap();
+            }),
+        ),
     ];
-    for (name, run) in cases {
-        let svg = best_ms(3, || run(&base, &[Format::Svg]));
-        let svg_kb = std::fs::metadata(dir.join("fig.svg")).unwrap().len() / 1000;
-        let png = best_ms(3, || run(&base, &[Format::Png]));
-        let png_kb = std::fs::metadata(dir.join("fig.png")).unwrap().len() / 1000;
-        eprintln!("{name}: SVG {svg:.0} ms ({svg_kb} kB), PNG {png:.0} ms ({png_kb} kB)");
+    let mut group = c.benchmark_group("figures");
+    group.sample_size(10);
+    for (name, write) in &cases {
+        for format in [Format::Svg, Format::Png] {
+            group.bench_function(format!("{name}, {}", format.extension()), |b| {
+                b.iter(|| write(&base, &[format]));
+            });
+            let size = std::fs::metadata(base.with_extension(format.extension()))
+                .map_or(0, |m| m.len());
+            eprintln!("{name}: {} file {} kB", format.extension(), size / 1000);
+        }
     }
+    group.finish();
+    let _ = std::fs::remove_dir_all(&dir);
 }
+
+criterion_group!(benches, figures);
+criterion_main!(benches);

@@ -15,7 +15,7 @@ use super::draw::{self, Entry, Margins, Swatch};
 use super::output::{Canvas, Figure, Format, render};
 use super::series::{Curve, Marker, MarkerLine, Series, curves, extent, marker_lines};
 use super::validate;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -97,7 +97,7 @@ impl Prepared {
         validate::text("title", fig.title)?;
         validate::text("case_label", fig.case_label)?;
         if fig.cases == 0 {
-            bail!("cases = 0: the study must have at least one case");
+            reject!("cases = 0: the study must have at least one case");
         }
         let dots = fig
             .dots
@@ -105,7 +105,7 @@ impl Prepared {
             .enumerate()
             .map(|(i, d)| {
                 if d.case > fig.cases {
-                    bail!(
+                    reject!(
                         "dots[{i}].case = {}: allowed 0..={} (cases)",
                         d.case,
                         fig.cases

@@ -14,7 +14,7 @@
 //!   given), not rounded out to decades, so a 100-5000 Hz study fills the width.
 
 use super::output::Canvas;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 
 /// How data values map onto an axis.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -66,7 +66,7 @@ impl Scale {
         if let Scale::Decibel { reference } = self
             && !(reference.is_finite() && reference > 0.0)
         {
-            bail!("{what}.scale reference = {reference}: must be finite and > 0");
+            reject!("{what}.scale reference = {reference}: must be finite and > 0");
         }
         Ok(())
     }
@@ -172,7 +172,7 @@ impl AxisPlan {
         ticks: usize,
     ) -> Result<Self> {
         if axis.label.trim().is_empty() {
-            bail!("{what}.label is empty: every axis needs a label with its unit");
+            reject!("{what}.label is empty: every axis needs a label with its unit");
         }
         axis.scale.check(what)?;
         let (lo, hi, given) = match axis.range {
@@ -180,7 +180,7 @@ impl AxisPlan {
                 let (pa, pb) = (axis.scale.range_to_plot(a), axis.scale.range_to_plot(b));
                 match (pa, pb) {
                     (Some(pa), Some(pb)) if pa < pb => (pa, pb, true),
-                    _ => bail!(
+                    _ => reject!(
                         "{what}.range = [{a}, {b}]: needs lo < hi, both finite{}",
                         if axis.scale == Scale::Log {
                             " and > 0"

@@ -10,7 +10,7 @@ use super::draw::{self, Entry, Margins};
 use super::output::{Canvas, Figure, Format, render};
 use super::series::{Curve, Marker, MarkerLine, Series, curves, extent, marker_lines};
 use super::validate;
-use anyhow::Result;
+use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};

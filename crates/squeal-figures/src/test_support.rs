@@ -9,7 +9,7 @@
 //! IEND last. No image crate is needed for that.
 
 use super::output::{Canvas, Format};
-use anyhow::Result;
+use crate::error::Result;
 use std::path::{Path, PathBuf};
 
 /// An empty scratch folder for one test.

@@ -13,7 +13,7 @@ use super::colour::{INK, viridis};
 use super::draw::{self, Margins};
 use super::output::{Canvas, Drawn, Figure, Format, render};
 use super::validate;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -100,7 +100,7 @@ fn edges(c: &[f64]) -> Vec<f64> {
 fn centres(what: &str, values: &[f64], scale: Scale) -> Result<Vec<f64>> {
     let p = validate::to_plot(what, values, scale)?;
     if p.len() < 2 {
-        bail!("{what} has {} value: a grid needs at least 2", p.len());
+        reject!("{what} has {} value: a grid needs at least 2", p.len());
     }
     validate::increasing(what, values)?;
     Ok(p)
@@ -114,7 +114,7 @@ impl Prepared {
         let fy = centres("frequency_hz", fig.frequency_hz, fig.y.scale)?;
         let cells = tx.len() * fy.len();
         if fig.level_db.len() != cells {
-            bail!(
+            reject!(
                 "level_db has {} values: needs time_s.len() x frequency_hz.len() = {} x {} = {cells}",
                 fig.level_db.len(),
                 tx.len(),
@@ -132,11 +132,11 @@ impl Prepared {
                 Fit::Exact,
                 ticks_y(fig.canvas),
             )?,
-            Some([a, b]) => bail!("level_range_db = [{a}, {b}]: needs lo < hi, both finite"),
+            Some([a, b]) => reject!("level_range_db = [{a}, {b}]: needs lo < hi, both finite"),
             None => {
                 let d = fig.dynamic_range_db;
                 if !(d.is_finite() && d > 0.0) {
-                    bail!("dynamic_range_db = {d}: must be finite and > 0");
+                    reject!("dynamic_range_db = {d}: must be finite and > 0");
                 }
                 let (min, max) = validate::extent(fig.level_db.iter().copied());
                 // At most `d` below the top, rounded out to whole tick steps.

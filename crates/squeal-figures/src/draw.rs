@@ -11,7 +11,7 @@ use super::font::FAMILY;
 use super::geometry::{Rect, clip_polyline};
 use super::output::Drawn;
 use super::series::{Curve, Line, MarkerLine};
-use anyhow::Result;
+use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::element::DashedPathElement;

@@ -14,7 +14,7 @@ use super::draw::{self, Entry, Margins, Swatch};
 use super::output::{Canvas, Drawn, Figure, Format, render};
 use super::series::{Marker, MarkerLine, marker_lines};
 use super::validate;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -64,6 +64,25 @@ pub fn occurrence_histogram(
     render(&Prepared::new(fig)?, fig.canvas, base, formats)
 }
 
+/// Bands `[lo r^i, lo r^(i+1))` of constant ratio `r` from `lo` until they cover `hi`:
+/// equal widths on a logarithmic axis, e.g. `r = 1.01` for 1 % bands, narrow enough to tell
+/// 1420 from 1550 Hz, or `r = 2^(1/3)` for one-third octaves. Empty unless
+/// `0 < lo < hi` and `r > 1`.
+///
+/// ```
+/// let bands = squeal_figures::constant_ratio_bands(100.0, 400.0, 2.0);
+/// assert_eq!(bands, [[100.0, 200.0], [200.0, 400.0]]);
+/// ```
+pub fn constant_ratio_bands(lo: f64, hi: f64, ratio: f64) -> Vec<[f64; 2]> {
+    if !(lo > 0.0 && hi > lo && ratio > 1.0 && hi.is_finite()) {
+        return Vec::new();
+    }
+    let n = ((hi / lo).ln() / ratio.ln()).ceil() as i32;
+    (0..n)
+        .map(|i| [lo * ratio.powi(i), lo * ratio.powi(i + 1)])
+        .collect()
+}
+
 struct Prepared {
     title: String,
     x_label: String,
@@ -81,7 +100,7 @@ impl Prepared {
         validate::text("title", fig.title)?;
         validate::text("y_label", fig.y_label)?;
         if fig.bands.is_empty() {
-            bail!("bands is empty: the histogram needs at least one band");
+            reject!("bands is empty: the histogram needs at least one band");
         }
         validate::same_len("bands", fig.bands.len(), "fraction", fig.fraction.len())?;
         validate::finite("fraction", fig.fraction)?;
@@ -92,12 +111,12 @@ impl Prepared {
             .enumerate()
             .map(|(i, (&[lo, hi], &fr))| {
                 if !(0.0..=1.0).contains(&fr) {
-                    bail!("fraction[{i}] = {fr}: allowed 0..=1 (a fraction of the cases)");
+                    reject!("fraction[{i}] = {fr}: allowed 0..=1 (a fraction of the cases)");
                 }
                 let a = validate::scalar(&format!("bands[{i}][0]"), lo, fig.x.scale)?;
                 let b = validate::scalar(&format!("bands[{i}][1]"), hi, fig.x.scale)?;
                 if a >= b {
-                    bail!("bands[{i}] = [{lo}, {hi}]: needs lo < hi");
+                    reject!("bands[{i}] = [{lo}, {hi}]: needs lo < hi");
                 }
                 Ok((a, b, 100.0 * fr))
             })
@@ -171,6 +190,26 @@ mod tests {
             [c * 10f64.powf(-0.05), c * 10f64.powf(0.05)]
         })
         .collect()
+    }
+
+    #[test]
+    fn constant_ratio_bands_are_the_iec_third_octaves_and_cover_the_range() {
+        // Base-10 third octaves from the 100 Hz band to the 5 kHz band, built by the other
+        // route (edges around each mid-band).
+        let iec = third_octaves(20..=37);
+        let (lo, hi) = (iec[0][0], iec[iec.len() - 1][1]);
+        let bands = constant_ratio_bands(lo, hi * (1.0 - 1e-12), 10f64.powf(0.1));
+        assert_eq!(bands.len(), iec.len());
+        for (b, want) in bands.iter().zip(&iec) {
+            assert!((b[0] / want[0] - 1.0).abs() < 1e-12, "{b:?} {want:?}");
+            assert!((b[1] / want[1] - 1.0).abs() < 1e-12, "{b:?} {want:?}");
+        }
+        // 1 % bands: contiguous, the last one the first to reach hi.
+        let b = constant_ratio_bands(100.0, 5000.0, 1.01);
+        assert!(b.windows(2).all(|w| w[0][1].to_bits() == w[1][0].to_bits()));
+        assert!(b[b.len() - 1][1] >= 5000.0 && b[b.len() - 1][0] < 5000.0);
+        assert!(constant_ratio_bands(0.0, 5000.0, 1.01).is_empty());
+        assert!(constant_ratio_bands(100.0, 5000.0, 1.0).is_empty());
     }
 
     #[test]

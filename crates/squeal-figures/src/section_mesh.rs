@@ -16,7 +16,7 @@ use super::colour::{INK, series_colour, tint};
 use super::draw::{self, Entry, Margins, Swatch};
 use super::output::{Canvas, Drawn, Figure, Format, render};
 use super::series::Line;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -118,42 +118,42 @@ impl Prepared {
     fn new(fig: &SectionMesh) -> Result<Self> {
         super::validate::text("title", fig.title)?;
         if fig.nodes.is_empty() {
-            bail!("nodes is empty: a mesh needs nodes");
+            reject!("nodes is empty: a mesh needs nodes");
         }
         if fig.elements.is_empty() {
-            bail!("elements is empty: a mesh needs at least one element");
+            reject!("elements is empty: a mesh needs at least one element");
         }
         for (i, n) in fig.nodes.iter().enumerate() {
             if !(n[0].is_finite() && n[1].is_finite()) {
-                bail!(
+                reject!(
                     "nodes[{i}] = [{}, {}]: coordinates must be finite",
                     n[0],
                     n[1]
                 );
             }
             if n[0] < 0.0 {
-                bail!("nodes[{i}] r = {} m: a radius must be >= 0", n[0]);
+                reject!("nodes[{i}] r = {} m: a radius must be >= 0", n[0]);
             }
         }
         let p = fig.params.displacement_fraction;
         if !(p > 0.0 && p <= 1.0) {
-            bail!("params.displacement_fraction = {p}: allowed 0 < f <= 1");
+            reject!("params.displacement_fraction = {p}: allowed 0 < f <= 1");
         }
         for (e, q) in fig.elements.iter().enumerate() {
             if ![4, 8, 9].contains(&q.nodes.len()) {
-                bail!(
+                reject!(
                     "elements[{e}] has {} nodes: allowed 4, 8 or 9",
                     q.nodes.len()
                 );
             }
             if let Some(&n) = q.nodes.iter().find(|&&n| n >= fig.nodes.len()) {
-                bail!(
+                reject!(
                     "elements[{e}] node {n}: allowed 0..{} (nodes)",
                     fig.nodes.len()
                 );
             }
             if q.region >= fig.regions.len() {
-                bail!(
+                reject!(
                     "elements[{e}].region = {}: allowed 0..{} (regions)",
                     q.region,
                     fig.regions.len()
@@ -176,7 +176,7 @@ impl Prepared {
         let (z0, z1) = super::validate::extent(fig.nodes.iter().map(|n| n[1]));
         let size = (r1 - r0).max(z1 - z0);
         if size <= 0.0 {
-            bail!("nodes all lie at one point: the section has no extent");
+            reject!("nodes all lie at one point: the section has no extent");
         }
         let mut displaced = Vec::new();
         let mut displaced_label = String::new();
@@ -189,7 +189,7 @@ impl Prepared {
             )?;
             for (i, u) in fig.displacement.iter().enumerate() {
                 if !(u[0].is_finite() && u[1].is_finite()) {
-                    bail!(
+                    reject!(
                         "displacement[{i}] = [{}, {}]: values must be finite",
                         u[0],
                         u[1]
@@ -202,7 +202,7 @@ impl Prepared {
                 .map(|u| u[0].hypot(u[1]))
                 .fold(0.0, f64::max);
             if umax == 0.0 {
-                bail!("displacement is zero at every node: there is no shape to draw");
+                reject!("displacement is zero at every node: there is no shape to draw");
             }
             let s = p * size / umax;
             let moved = |n: usize| {

@@ -6,7 +6,7 @@
 //! memory and written in one go, so a failed run never leaves a half-written file.
 
 use super::font;
-use anyhow::{Context, Result, anyhow, bail};
+use crate::error::{Error, Result, reject};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ffi::OsString;
@@ -34,14 +34,14 @@ impl Format {
 }
 
 impl FromStr for Format {
-    type Err = anyhow::Error;
+    type Err = Error;
 
     /// Parses `svg` or `png` (any case), as given on the command line.
     fn from_str(s: &str) -> Result<Self> {
         match s.to_ascii_lowercase().as_str() {
             "svg" => Ok(Format::Svg),
             "png" => Ok(Format::Png),
-            _ => bail!("figure format {s:?} is not supported: allowed are svg and png"),
+            _ => reject!("figure format {s:?} is not supported: allowed are svg and png"),
         }
     }
 }
@@ -73,7 +73,7 @@ impl Canvas {
 
     fn check(self) -> Result<()> {
         if !(Self::MIN.0..=Self::MAX).contains(&self.width_px) {
-            bail!(
+            reject!(
                 "canvas.width_px = {}: allowed {}..={}",
                 self.width_px,
                 Self::MIN.0,
@@ -81,7 +81,7 @@ impl Canvas {
             );
         }
         if !(Self::MIN.1..=Self::MAX).contains(&self.height_px) {
-            bail!(
+            reject!(
                 "canvas.height_px = {}: allowed {}..={}",
                 self.height_px,
                 Self::MIN.1,
@@ -98,7 +98,7 @@ pub(crate) trait Figure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>;
 }
 
-/// Turns plotters' backend-generic errors into `anyhow` errors (their types are not
+/// Turns plotters' backend-generic errors into [`Error::Draw`] (their types are not
 /// `'static` in generic code, so they are carried as text).
 pub(crate) trait Drawn<T> {
     /// Attaches what was being drawn.
@@ -107,7 +107,10 @@ pub(crate) trait Drawn<T> {
 
 impl<T, E: Display> Drawn<T> for std::result::Result<T, E> {
     fn drawn(self, what: &str) -> Result<T> {
-        self.map_err(|e| anyhow!("drawing {what}: {e}"))
+        self.map_err(|e| Error::Draw {
+            what: what.to_owned(),
+            message: e.to_string(),
+        })
     }
 }
 
@@ -129,10 +132,10 @@ pub(crate) fn render(
 ) -> Result<Vec<PathBuf>> {
     canvas.check()?;
     if formats.is_empty() {
-        bail!("formats is empty: ask for at least one of svg, png");
+        reject!("formats is empty: ask for at least one of svg, png");
     }
     if base.as_os_str().is_empty() {
-        bail!("the figure's base path is empty");
+        reject!("the figure's base path is empty");
     }
     font::register()?;
     let size = (canvas.width_px, canvas.height_px);
@@ -150,14 +153,19 @@ pub(crate) fn render(
                     draw_root(figure, &root)?;
                     root.present().drawn("the SVG document")?;
                 }
-                std::fs::write(&path, text)
-                    .with_context(|| format!("writing {}", path.display()))?;
+                if let Err(source) = std::fs::write(&path, text) {
+                    return Err(Error::Write { path, source });
+                }
             }
             Format::Png => {
                 let root = BitMapBackend::new(&path, size).into_drawing_area();
                 draw_root(figure, &root)?;
-                root.present()
-                    .map_err(|e| anyhow!("writing {}: {e}", path.display()))?;
+                if let Err(e) = root.present() {
+                    return Err(Error::Png {
+                        message: e.to_string(),
+                        path: path.clone(),
+                    });
+                }
             }
         }
         written.push(path);

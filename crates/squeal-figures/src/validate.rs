@@ -2,12 +2,12 @@
 //! value and what is allowed, so that a caller can find the offending number.
 
 use super::axis::Scale;
-use anyhow::{Result, bail};
+use crate::error::{Result, reject};
 
 /// A title or label that must say something.
 pub(crate) fn text(what: &str, s: &str) -> Result<()> {
     if s.trim().is_empty() {
-        bail!("{what} is empty: every figure needs a title and axis labels with units");
+        reject!("{what} is empty: every figure needs a title and axis labels with units");
     }
     Ok(())
 }
@@ -15,10 +15,10 @@ pub(crate) fn text(what: &str, s: &str) -> Result<()> {
 /// Non-empty and finite.
 pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
     if values.is_empty() {
-        bail!("{what} is empty: a figure needs at least one value");
+        reject!("{what} is empty: a figure needs at least one value");
     }
     if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        bail!("{what}[{i}] = {v}: values must be finite");
+        reject!("{what}[{i}] = {v}: values must be finite");
     }
     Ok(())
 }
@@ -31,7 +31,7 @@ pub(crate) fn to_plot(what: &str, values: &[f64], scale: Scale) -> Result<Vec<f6
         .enumerate()
         .map(|(i, &v)| match scale.to_plot(v) {
             Some(p) => Ok(p),
-            None => bail!("{what}[{i}] = {v}: needs {}", scale.requirement()),
+            None => reject!("{what}[{i}] = {v}: needs {}", scale.requirement()),
         })
         .collect()
 }
@@ -40,15 +40,15 @@ pub(crate) fn to_plot(what: &str, values: &[f64], scale: Scale) -> Result<Vec<f6
 pub(crate) fn scalar(what: &str, v: f64, scale: Scale) -> Result<f64> {
     match scale.to_plot(v) {
         Some(p) => Ok(p),
-        None if !v.is_finite() => bail!("{what} = {v}: must be finite"),
-        None => bail!("{what} = {v}: needs {}", scale.requirement()),
+        None if !v.is_finite() => reject!("{what} = {v}: must be finite"),
+        None => reject!("{what} = {v}: needs {}", scale.requirement()),
     }
 }
 
 /// Two arrays that pair up element by element.
 pub(crate) fn same_len(what_a: &str, a: usize, what_b: &str, b: usize) -> Result<()> {
     if a != b {
-        bail!("{what_a} has {a} values but {what_b} has {b}: they must pair up one to one");
+        reject!("{what_a} has {a} values but {what_b} has {b}: they must pair up one to one");
     }
     Ok(())
 }
@@ -56,7 +56,7 @@ pub(crate) fn same_len(what_a: &str, a: usize, what_b: &str, b: usize) -> Result
 /// Strictly increasing (axes of grids and time signals).
 pub(crate) fn increasing(what: &str, values: &[f64]) -> Result<()> {
     if let Some(i) = (1..values.len()).find(|&i| values[i] <= values[i - 1]) {
-        bail!(
+        reject!(
             "{what}[{i}] = {} after {what}[{}] = {}: values must increase strictly",
             values[i],
             i - 1,

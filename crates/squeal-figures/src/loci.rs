@@ -16,7 +16,7 @@ use super::geometry::clip_polyline;
 use super::output::{Canvas, Drawn, Figure, Format, render};
 use super::series::{Curve, Line, Series, curves, extent};
 use super::validate;
-use anyhow::Result;
+use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
