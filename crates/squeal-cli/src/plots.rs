@@ -1,12 +1,12 @@
 //! The figures each command writes: results turned into the plain data `squeal_figures`
 //! draws, written next to the command's other files.
 
+use anyhow::Result;
+use num_complex::Complex64 as C;
 use squeal_figures::{
     self as figures, CaseHistory, ContactHistory, Crossing, Format, Line, Marker, Quad, Series,
     SquealDot, WheelSpectrogram,
 };
-use anyhow::Result;
-use num_complex::Complex64 as C;
 use squeal_loop::{CaseModel, CaseRecord, ContactMatrix, UnstableFrequency, bin_occurrence};
 use squeal_time::{Simulation, SpectrogramParams};
 use std::path::{Path, PathBuf};

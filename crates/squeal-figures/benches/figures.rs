@@ -115,8 +115,8 @@ fn figures(c: &mut Criterion) {
             group.bench_function(format!("{name}, {}", format.extension()), |b| {
                 b.iter(|| write(&base, &[format]));
             });
-            let size = std::fs::metadata(base.with_extension(format.extension()))
-                .map_or(0, |m| m.len());
+            let size =
+                std::fs::metadata(base.with_extension(format.extension())).map_or(0, |m| m.len());
             eprintln!("{name}: {} file {} kB", format.extension(), size / 1000);
         }
     }

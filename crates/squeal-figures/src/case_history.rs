@@ -199,7 +199,7 @@ pub fn wheel_spectrogram(
 #[cfg(test)]
 mod tests {
     use super::super::output::Canvas;
-    use super::super::test_support::{check_outputs, out_dir, svg_texts};
+    use super::super::test_support::{assert_texts, check_outputs, out_dir, svg_texts};
     use super::*;
 
     #[test]
@@ -231,21 +231,21 @@ mod tests {
         let svg = check_outputs(&dir, Canvas::default(), |b, f| {
             case_time_history(b, f, &case)
         });
-        let texts = svg_texts(&svg);
-        for want in [
-            "Time history, case-7",
-            "Normal force (kN)",
-            "Lateral force (kN)",
-            "Lateral wheel velocity (m/s)",
-            "N tread",
-            "Fy flange",
-            "vy tread",
-        ] {
-            assert!(texts.iter().any(|t| t == want), "{want} missing: {texts:?}");
-        }
         // 50 kN drawn in kN: a tick label of the normal-force panel reads 50, none 50000.
-        assert!(texts.iter().any(|t| t == "50"), "{texts:?}");
-        assert!(!texts.iter().any(|t| t == "50000"), "{texts:?}");
+        assert_texts(
+            &svg,
+            &[
+                "Time history, case-7",
+                "Normal force (kN)",
+                "Lateral force (kN)",
+                "Lateral wheel velocity (m/s)",
+                "N tread",
+                "Fy flange",
+                "vy tread",
+                "50",
+            ],
+        );
+        assert!(!svg_texts(&svg).iter().any(|t| t == "50000"));
     }
 
     #[test]

@@ -32,6 +32,14 @@ pub(crate) fn svg_texts(svg: &str) -> Vec<String> {
         .collect()
 }
 
+/// Asserts that each of `wanted` is the whole text of some `<text>` element of `svg`.
+pub(crate) fn assert_texts(svg: &str, wanted: &[&str]) {
+    let texts = svg_texts(svg);
+    for want in wanted {
+        assert!(texts.iter().any(|t| t == want), "{want} missing: {texts:?}");
+    }
+}
+
 /// CRC-32 of the PNG specification (annex D), bit by bit.
 fn crc32(bytes: &[u8]) -> u32 {
     let mut c = 0xffff_ffffu32;

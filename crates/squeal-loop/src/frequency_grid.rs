@@ -51,7 +51,13 @@ mod tests {
     fn log_spacing_plus_each_modes_half_power_band() {
         // 100 Hz to 10 kHz in 5 points: one every half decade.
         let bare = frequency_grid(100.0, 10_000.0, 5, &[]);
-        let decades = [100.0, 316.227_766_016_838, 1000.0, 3162.277_660_168_38, 10_000.0];
+        let decades = [
+            100.0,
+            316.227_766_016_838,
+            1000.0,
+            3162.277_660_168_38,
+            10_000.0,
+        ];
         assert_eq!(bare.len(), 5);
         for (g, want) in bare.iter().zip(decades) {
             assert!((g / want - 1.0).abs() < 1e-12, "{g} vs {want}");
