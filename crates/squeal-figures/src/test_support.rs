@@ -9,7 +9,7 @@
 //! IEND last. No image crate is needed for that.
 
 use super::output::{Canvas, Format};
-use anyhow::Result;
+use crate::error::Result;
 use std::path::{Path, PathBuf};
 
 /// An empty scratch folder for one test.
@@ -30,6 +30,14 @@ pub(crate) fn svg_texts(svg: &str) -> Vec<String> {
             Some(body.trim().to_string())
         })
         .collect()
+}
+
+/// Asserts that each of `wanted` is the whole text of some `<text>` element of `svg`.
+pub(crate) fn assert_texts(svg: &str, wanted: &[&str]) {
+    let texts = svg_texts(svg);
+    for want in wanted {
+        assert!(texts.iter().any(|t| t == want), "{want} missing: {texts:?}");
+    }
 }
 
 /// CRC-32 of the PNG specification (annex D), bit by bit.
