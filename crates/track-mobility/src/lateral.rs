@@ -20,6 +20,31 @@
 //! sums of [`crate::wavenumber`] over the four roots in `k^2` of `det D`. Validity: the
 //! cross-section is rigid, so the model holds up to about 1.5 kHz; above that the web bends
 //! and the head moves laterally on it (Wu & Thompson 1999): use [`crate::web`].
+//!
+//! # Yaw of the head
+//! `psi` is the yaw of the section about the shear centre; the head, `z_s` above it, also
+//! turns under non-uniform torsion. Vlasov's sectorial-area law gives the axial (warping)
+//! displacement `u_x = -omega theta'`, `omega` the sectorial coordinate about the shear
+//! centre (Vlasov 1961, Ch. I, Sect. 3-4); along the centre line of a flange at distance `z_s`
+//! from the shear centre `d omega / dy = z_s`, so the flange turns about the vertical axis by
+//! `z_s theta'` besides the bending rotation: it bends laterally with the deflection
+//! `v + z_s theta` (the flange bending of an I-beam in non-uniform torsion: Timoshenko & Gere,
+//! Theory of Elastic Stability, 1961, Sect. 5.2, flange deflection `(h/2) phi`). The head's
+//! yaw is therefore
+//!
+//! ```text
+//! rz_head = psi + z_s theta'      (Euler-Bernoulli: v' + z_s theta' = (v + z_s theta)')
+//! ```
+//!
+//! and, by virtual work, a yaw moment `M_z` on the head loads the beam with the moment `M_z`
+//! on `psi` and the bimoment `z_s M_z` on `theta'`. [`LateralBeam::head_receptance`] gives the
+//! receptance in `(v, rz_head, theta)`: with `d/dx <-> -i k` the outputs are `C(k) U`,
+//! `C = I - i k z_s E_(psi,theta)`, and the receptance is that of `C D^-1 C(-k)^T`
+//! ([`crate::wavenumber`]). The `rz_head` point entry contains `z_s^2 k^2 (D^-1)_thetatheta
+//! ~ z_s^2 / (E*Gamma k^2)`: it needs the warping stiffness (`Gamma > 0`; without it a
+//! concentrated yaw moment meets a section that warps freely, and its point receptance is
+//! infinite). Assumption: the head is the flange whose centre line is at the head top, the
+//! thin-walled idealisation behind `Gamma` and `z_s` themselves ([`crate::section`]).
 
 use num_complex::Complex64 as C;
 
@@ -47,6 +72,8 @@ pub struct LateralBeam {
     pub centroid_above_sc_m: f64,
     /// Depth of the support (foot underside) below the shear centre, m.
     pub support_below_sc_m: f64,
+    /// Height of the head (the rail reference point) above the shear centre, `z_s`, m.
+    pub head_above_sc_m: f64,
 }
 
 impl LateralBeam {
@@ -63,6 +90,36 @@ impl LateralBeam {
             omega / (2.0 * std::f64::consts::PI),
         )?
         .at(x))
+    }
+
+    /// Receptance matrix (row-major) in `(v, rz_head, theta)` at `x` (m) from a unit load at
+    /// 0: as [`LateralBeam::receptance`] with the section's yaw `psi` replaced by the head's
+    /// yaw `psi + z_s theta'` (module docs), and its load by the head's yaw moment. Fails for
+    /// a zero warping constant, where the head's point yaw receptance is infinite.
+    pub fn head_receptance(
+        &self,
+        s_y: C,
+        s_r: C,
+        omega: f64,
+        x: f64,
+    ) -> Result<Vec<C>, TrackError> {
+        if self.e_gamma.norm() == 0.0 {
+            return Err(crate::error::out_of_range(
+                "rail.warping_constant_m6",
+                0.0,
+                "a warping constant > 0 for the one-beam model (the head's yaw z_s theta' \
+                 needs warping stiffness)",
+            ));
+        }
+        let d = self.dynamic_stiffness(s_y, s_r, omega);
+        let mut c = PolyMatrix::zeros(&d.parity);
+        for i in 0..3 {
+            c.add(i, i, 0, C::new(1.0, 0.0));
+        }
+        c.add(1, 2, 1, C::new(0.0, -self.head_above_sc_m));
+        Ok(Residues::new(&d, omega / (2.0 * std::f64::consts::PI))?
+            .transformed(&c)
+            .at(x))
     }
 
     /// `D(k)` at `omega` for lateral support `s_y` (N/m^2) and roll support `s_r` (N/rad).

@@ -10,8 +10,10 @@
 //!   the rod (`ux`). A head force `F_x` thus also loads the beam with `M_y = -z_c F_x` and the
 //!   head moves by `u_c - z_c ry`: the coupling of a head load with vertical bending;
 //! * at the shear centre (depth `z_s`, one-beam model) or at the head centroid (two-beam
-//!   model): `uy`, `rx = theta`, `rz = psi`. A lateral force at the head top, above the shear
-//!   centre, applies `M_x = z_s F_y` and twists the rail (right-handed, z down: head to +y).
+//!   model): `uy`, `rx = theta`, `rz` the head's yaw (`psi + z_s theta'` for one beam, the
+//!   warping rotation of the head included: [`crate::lateral`]; the head beam's `psi_h` for
+//!   two). A lateral force at the head top, above the shear centre, applies `M_x = z_s F_y`
+//!   and twists the rail (right-handed, z down: head to +y).
 //!
 //! Point receptances are taken at `x = 0` (entries odd in `k` vanish there), mobility
 //! `Y = i w alpha`. Each sub-block is a driving-point mobility of a passive, reciprocal
@@ -106,12 +108,12 @@ pub fn rail_mobility(
             tb.parts.head.centroid_below_head_m,
         ),
         None => (
-            rail.lateral_beam().receptance(s_y, s_r, omega, 0.0)?,
+            rail.lateral_beam().head_receptance(s_y, s_r, omega, 0.0)?,
             rail.section.shear_centre_below_head_m,
         ),
     };
     let n = (a.len() as f64).sqrt().round() as usize;
-    // Fields (v, psi, theta) of the loaded beam (the head, for two beams) -> (uy, rz, rx).
+    // Fields (v, head yaw, theta) of the loaded beam (the head, for two beams) -> (uy, rz, rx).
     let dof = [1usize, 5, 3];
     let mut ys = [[ZERO; 6]; 6];
     for i in 0..3 {

@@ -95,6 +95,7 @@ impl SupportedRail {
             polar_inertia: m.density_kg_m3 * s.polar_moment_m4,
             centroid_above_sc_m: s.shear_centre_below_head_m - s.centroid_below_head_m,
             support_below_sc_m: s.foot_below_head_m - s.shear_centre_below_head_m,
+            head_above_sc_m: s.shear_centre_below_head_m,
         }
     }
 

@@ -305,6 +305,44 @@ impl Residues {
         })
     }
 
+    /// The residues of `C(k) D(k)^-1 C(-k)^T`: the receptance between derived outputs
+    /// `C(k) U(k)` (`C` a matrix of polynomials in `k`, e.g. `-i k` for a derivative along
+    /// the rail, since `d/dx <-> -i k` under `exp(-i k x)`) and the loads conjugate to them
+    /// (by virtual work a load on `u'(0)` is `-delta'(x)`, transform `+i k`: hence `C(-k)^T`).
+    /// `C` adds no poles, so the residues are `C(k_j) r_j C(-k_j)^T` at the same roots.
+    /// Conditions: `C` keeps the parities (`C(-k) = P C(k) P`, so the result has the same
+    /// parity rules), and for the value at `x = 0` every entry of `C D^-1 C^T` must decay
+    /// faster than `1/|k|` (Jordan's lemma with `x = 0`); the caller guarantees both.
+    pub fn transformed(&self, c: &PolyMatrix) -> Residues {
+        let n = self.n;
+        let terms = self
+            .terms
+            .iter()
+            .map(|(k, r)| {
+                let (cp, cm) = (c.eval(*k), c.eval(-k));
+                // (C(k) r C(-k)^T)_ij = sum_ab C_ia(k) r_ab C_jb(-k)
+                let mut out = vec![C::new(0.0, 0.0); n * n];
+                for i in 0..n {
+                    for j in 0..n {
+                        let mut acc = C::new(0.0, 0.0);
+                        for a in 0..n {
+                            for b in 0..n {
+                                acc += cp[i * n + a] * r[a * n + b] * cm[j * n + b];
+                            }
+                        }
+                        out[i * n + j] = acc;
+                    }
+                }
+                (*k, out)
+            })
+            .collect();
+        Residues {
+            n,
+            parity: self.parity.clone(),
+            terms,
+        }
+    }
+
     /// `alpha(x)` (row-major `n x n`): response at `x` to a unit load at 0.
     pub fn at(&self, x: f64) -> Vec<C> {
         let n = self.n;
