@@ -3,18 +3,23 @@
 //! Nodes in `u = ln f` are refined adaptively from a uniform start (`start_per_decade`)
 //! until, on every interval, the interpolant (cubic Lagrange through the four nearest
 //! nodes, in `u`) predicts the direct evaluation at the interval's midpoint to within
-//! `build_tolerance` relative (max-entry norm of the 6x6 difference over the max-entry norm
-//! of `Y`). Midpoint errors of a cubic bound the error elsewhere in the interval to within a
-//! small factor, so with the default `build_tolerance = 1e-5` the documented (and tested)
-//! error anywhere in the range is below `1e-4`.
+//! `build_tolerance`, every entry relative to its row and column scale
+//! `sqrt(|Y_ii| |Y_jj|)` (its own magnitude on the diagonal). Midpoint errors of a cubic
+//! bound the error elsewhere in the interval to within a small factor, so with the default
+//! `build_tolerance = 3e-5` the documented (and tested, entry by entry) error anywhere in the
+//! range is below `1e-4`; measured at 300 frequencies over 50-5000 Hz it is below 2.7e-5 for
+//! every entry of the default track, 60E1 and a one-beam 60R2. (The max-entry norm used
+//! before let the small entries inherit the tolerance of the largest, rx/rx: uz/uz erred by
+//! up to 6.8e-4 and ux/ux by 1.3e-3 of themselves on 60E1.)
 //!
 //! Cost: each pass splits every interval whose midpoint fails; the direct values at the
 //! midpoints of intervals that pass are kept for the next pass (same end nodes, same
-//! midpoint, same value), so every midpoint is evaluated once (847 direct evaluations for
-//! the 424 nodes of the default track over 100-5000 Hz in 7 passes, instead of 1921 when
-//! every pass re-evaluated every midpoint). The evaluations of a pass run in parallel (rayon) and
+//! midpoint, same value), so every midpoint is evaluated once: `2 n - 1` direct evaluations
+//! for `n` nodes (783 for the 392 nodes of the default track over 100-5000 Hz; 847 for 424
+//! nodes with the max-entry norm at 1e-5, and 1921 when every pass re-evaluated every
+//! midpoint). The evaluations of a pass run in parallel (rayon) and
 //! are inserted in node order: the table is the same, bit for bit, for any number of threads
-//! (tested), and the same as the serial refinement it replaced.
+//! (tested), and the same as a serial refinement.
 
 use num_complex::Complex64 as C;
 use rayon::prelude::*;
@@ -29,7 +34,8 @@ use crate::track::Track;
 pub struct TableParams {
     /// Mobility models.
     pub mobility: MobilityParams,
-    /// Relative error accepted at interval midpoints while refining.
+    /// Error accepted at interval midpoints while refining, every entry relative to its row
+    /// and column scale `sqrt(|Y_ii| |Y_jj|)`.
     pub build_tolerance: f64,
     /// Initial uniform node density, nodes per decade.
     pub start_per_decade: usize,
@@ -41,7 +47,7 @@ impl Default for TableParams {
     fn default() -> Self {
         TableParams {
             mobility: MobilityParams::default(),
-            build_tolerance: 1e-5,
+            build_tolerance: 3e-5,
             start_per_decade: 40,
             max_nodes: 20_000,
         }
@@ -56,16 +62,27 @@ pub struct RailMobilityTable {
     rigid: bool,
 }
 
+/// The largest entry error of `a` against `b`, each entry relative to its row and column
+/// scale `sqrt(|b_ii| |b_jj|)`: its own magnitude on the diagonal, and off it the bound that
+/// reciprocity and passivity put on the real parts (`|Re Y_ij| <= sqrt(Re Y_ii Re Y_jj)`),
+/// in the entry's own units. Unlike the max-entry norm it does not let the small entries
+/// (uz/uz is about 140 times smaller than rx/rx) inherit the large ones' tolerance. A zero
+/// diagonal (not met on a supported track) falls back to the largest entry as the scale.
 fn rel_err(a: &Mat6<C>, b: &Mat6<C>) -> f64 {
-    let mut num: f64 = 0.0;
-    let mut den: f64 = 0.0;
+    let largest = b.iter().flatten().map(|v| v.norm()).fold(0.0, f64::max);
+    let mut worst: f64 = 0.0;
     for i in 0..6 {
         for j in 0..6 {
-            num = num.max((a[i][j] - b[i][j]).norm());
-            den = den.max(b[i][j].norm());
+            let diff = (a[i][j] - b[i][j]).norm();
+            if diff == 0.0 {
+                continue;
+            }
+            let s = (b[i][i].norm() * b[j][j].norm()).sqrt();
+            let s = if s > 0.0 { s } else { largest };
+            worst = worst.max(if s > 0.0 { diff / s } else { diff });
         }
     }
-    if den == 0.0 { num } else { num / den }
+    worst
 }
 
 fn direct(track: &Track, u: f64, p: &MobilityParams) -> Result<Mat6<C>, TrackError> {
