@@ -25,7 +25,7 @@ fn table_interpolates_within_1e_minus_4() {
         let den = b.iter().flatten().map(|y| y.norm()).fold(0.0, f64::max);
         worst = worst.max(num / den);
     }
-    // Documented bound (module docs): midpoint tolerance 1e-5, error anywhere < 1e-4.
+    // Documented bound (module docs): midpoint tolerance 3e-5, error anywhere < 1e-4.
     assert!(
         worst < 1e-4,
         "worst relative error {worst} with {} nodes",
@@ -111,7 +111,7 @@ fn every_entry_is_within_1e_minus_4_of_its_row_and_column_scale() {
                     .join(" ")
             })
             .collect();
-        // Documented bound (module docs): midpoint tolerance 1e-5, error anywhere < 1e-4.
+        // Documented bound (module docs): midpoint tolerance 3e-5, error anywhere < 1e-4.
         if worst.iter().flatten().any(|e| *e >= 1e-4) {
             failures.push(format!(
                 "{name} ({} nodes):\n{}",
