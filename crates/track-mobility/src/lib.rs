@@ -20,7 +20,8 @@
 //!   from the moment receptances of the vertical and lateral beams.
 //! * Assembly ([`mobility`]): rigid transfers (squeal-frames) from the centroid and the
 //!   shear centre to the reference point: symmetric (reciprocity), `Re Y` positive
-//!   semidefinite (passivity). [`RailMobilityTable`] tabulates it for fast evaluation.
+//!   semidefinite (passivity); the one-beam head yaw includes the warping rotation
+//!   `z_s theta'` ([`lateral`]). [`RailMobilityTable`] tabulates it for fast evaluation.
 //!
 //! Assumptions: infinite, straight, uniform rail (the 18 m curve radius is large against the
 //! wavelengths above 100 Hz); continuous (smeared) support, so no pinned-pinned effects;
