@@ -190,3 +190,21 @@ fn head_yaw_point_receptance_matches_quadrature() {
         );
     }
 }
+
+#[test]
+fn zero_warping_constant_is_reported_not_summed() {
+    // Without warping stiffness the point yaw receptance is infinite (module docs): the
+    // residue sum would silently drop the delta; the model names the field instead.
+    let cfg: TrackConfig = serde_json::from_value(serde_json::json!({
+        "model": "continuous", "rail": { "section": "UIC60", "warping_constant_m6": 0.0 }
+    }))
+    .unwrap();
+    let track = cfg.build().unwrap();
+    let w = 2.0 * std::f64::consts::PI * 500.0;
+    match track_mobility::rail_mobility(&track, w, &Default::default()) {
+        Err(track_mobility::TrackError::OutOfRange { field, .. }) => {
+            assert_eq!(field, "rail.warping_constant_m6")
+        }
+        other => panic!("{other:?}"),
+    }
+}
