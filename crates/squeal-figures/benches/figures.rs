@@ -14,6 +14,7 @@ use std::path::Path;
 /// A figure written to a base path in the given formats.
 type Write<'a> = Box<dyn Fn(&Path, &[Format]) + 'a>;
 
+#[allow(clippy::print_stderr)]
 fn figures(c: &mut Criterion) {
     let dir = std::env::temp_dir().join(format!("squeal-figures-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -117,6 +118,7 @@ fn figures(c: &mut Criterion) {
             });
             let size =
                 std::fs::metadata(base.with_extension(format.extension())).map_or(0, |m| m.len());
+            // The file size belongs beside the time in the operator's report.
             eprintln!("{name}: {} file {} kB", format.extension(), size / 1000);
         }
     }

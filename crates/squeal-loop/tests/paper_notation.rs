@@ -3,7 +3,7 @@
 //! that `assemble` forms by inverting Y_nn (the mapping is in `open_loop.rs`).
 
 use num_complex::Complex64 as C;
-use squeal_loop::{LinearisedContact, ContactMatrix, assemble};
+use squeal_loop::{ContactMatrix, LinearisedContact, assemble};
 
 /// A reproducible uniform number in [−0.5, 0.5) (64-bit LCG, Knuth's MMIX constants).
 fn uniform(state: &mut u64) -> f64 {

@@ -69,7 +69,7 @@ fn derivative(g: &dyn Fn(f64) -> Vec<C>, i: usize, j: usize, x: f64, order: usiz
             .zip(&w)
             .map(|(&t, wm)| g(t)[i * 3 + j] * wm)
             .sum();
-        let left_sign = parity[i] * parity[j] * if order % 2 == 0 { 1.0 } else { -1.0 };
+        let left_sign = parity[i] * parity[j] * if order.is_multiple_of(2) { 1.0 } else { -1.0 };
         right * (1.0 + left_sign) * 0.5
     } else {
         let nodes: Vec<f64> = (-3..=3).map(|m| x + m as f64 * h).collect();

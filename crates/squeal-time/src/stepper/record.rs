@@ -59,7 +59,7 @@ impl Recorder {
                 v.push(m.x[1]);
             }
         }
-        if n % self.record_every == 0 {
+        if n.is_multiple_of(self.record_every) {
             self.samples.push(sample(t, s));
         }
     }
