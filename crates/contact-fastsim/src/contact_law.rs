@@ -23,10 +23,23 @@
 //! curve (≤ 1e-8 relative); round-off is O(ε/1e-4) ≈ 1e-12 relative; the discrete FASTSIM
 //! grid makes F piecewise smooth with slope jumps of order 1/(nx ny) relative, which a
 //! central difference averages. In full slip the oracle is exact (tests).
+//!
+//! # Exact Jacobian
+//! [`ContactLaw::evaluate_with_jacobian`] gives the force and `∂(Fx, Fy, Mz)/∂(ξ, η, φ, N)`
+//! of the same discrete function in one FASTSIM pass, by forward-mode differentiation
+//! ([`crate::dual`]): the creepages and N are the inputs; the semi-axes follow N as
+//! `∂a/∂N = a/(3N)`, `∂b/∂N = b/(3N)` (a, b ∝ N^(1/3), Johnson sect. 4.2; Kalker's
+//! coefficients depend on a/b only and are constant); μ carries its gradient from the friction
+//! law ([`FrictionLaw::coefficient_gradient`], through γ and, with spin, through a). At a
+//! state where an element of the grid switches between stick and slip the derivative is that
+//! of the branch taken (F is continuous there, its slope jumps by O(1/(nx ny))). This is what
+//! the time-domain contact solve needs for its Newton matrix; `linearise` keeps the central
+//! differences (the frequency-domain results are unchanged).
 
 use crate::creepage::{Creepage, TangentialForce};
+use crate::dual::{Dual, Real};
 use crate::error::{Result, positive};
-use crate::fastsim::{FastsimParams, Patch, fastsim};
+use crate::fastsim::{FastsimParams, Patch, fastsim_of};
 use crate::friction::FrictionLaw;
 use crate::hertz::{ContactGeometry, HertzContact, HertzShape};
 use crate::kalker::{CreepCoefficients, creep_coefficients};
@@ -69,6 +82,39 @@ pub struct Linearisation {
     pub h: [f64; 3],
 }
 
+/// Force, spin moment and their exact derivatives at one state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactJacobian {
+    /// Hertz, μ and force, bit-identical to [`ContactLaw::evaluate`] at the same arguments.
+    pub state: ContactState,
+    /// `∂(Fx, Fy, Mz)/∂(ξ, η, φ, N)`: rows Fx, Fy, Mz; columns ξ, η (N, N m per unit
+    /// creepage), φ (N m, N m² per 1/m) and N (dimensionless, m).
+    pub jacobian: [[f64; 4]; 3],
+}
+
+impl ContactJacobian {
+    /// `∂F_t/∂γ`, rows Fx, Fy, Mz; columns ξ, η, φ.
+    pub fn d_creepage(&self) -> [[f64; 3]; 3] {
+        self.jacobian.map(|row| [row[0], row[1], row[2]])
+    }
+
+    /// `∂F_t/∂N`, for Fx, Fy, Mz.
+    pub fn d_normal_force(&self) -> [f64; 3] {
+        self.jacobian.map(|row| row[3])
+    }
+
+    /// The loop's `K = (1/V0) ∂F_t/∂γ` and `H = −∂F_t/∂N` at this state, for rolling speed
+    /// `speed_m_s` > 0 (the exact counterpart of [`ContactLaw::linearise`]).
+    pub fn linearisation(&self, speed_m_s: f64) -> Result<Linearisation> {
+        positive("speed_m_s", speed_m_s, "(0, inf) m/s")?;
+        Ok(Linearisation {
+            state: self.state,
+            k: self.d_creepage().map(|row| row.map(|v| v / speed_m_s)),
+            h: self.d_normal_force().map(|v| -v),
+        })
+    }
+}
+
 impl<F: FrictionLaw> ContactLaw<F> {
     /// Builds the law. `nominal_normal_force_n` is the load at which given semi-axes hold
     /// (unused for radii).
@@ -103,15 +149,17 @@ impl<F: FrictionLaw> ContactLaw<F> {
         self.shape.at_load(normal_force_n)
     }
 
-    fn patch(&self, hertz: &HertzContact, mu: f64) -> Patch {
-        Patch {
-            a_m: hertz.semi_axis_a_m,
-            b_m: hertz.semi_axis_b_m,
+    /// FASTSIM on the patch of semi-axes a, b at load n with friction coefficient mu.
+    fn force<T: Real>(&self, a: T, b: T, n: T, mu: T, creep: &[T; 3]) -> [T; 3] {
+        let patch = Patch {
+            a_m: a,
+            b_m: b,
             shear_modulus_pa: self.material.shear_modulus_pa,
             coefficients: self.coefficients,
-            normal_force_n: hertz.normal_force_n,
+            normal_force_n: n,
             mu,
-        }
+        };
+        fastsim_of(&patch, creep, &self.params)
     }
 
     /// Force and spin moment on the wheel at creepage `creep` and load `normal_force_n`.
@@ -119,8 +167,54 @@ impl<F: FrictionLaw> ContactLaw<F> {
         creep.validate()?;
         let hertz = self.shape.at_load(normal_force_n)?;
         let mu = self.friction.coefficient(creep, hertz.semi_axis_a_m);
-        let force = fastsim(&self.patch(&hertz, mu), creep, &self.params);
+        let [x_n, y_n, spin_moment_nm] = self.force(
+            hertz.semi_axis_a_m,
+            hertz.semi_axis_b_m,
+            hertz.normal_force_n,
+            mu,
+            &creep.to_array(),
+        );
+        let force = TangentialForce {
+            x_n,
+            y_n,
+            spin_moment_nm,
+        };
         Ok(ContactState { hertz, mu, force })
+    }
+
+    /// [`Self::evaluate`] plus the exact `∂(Fx, Fy, Mz)/∂(ξ, η, φ, N)` of the same discrete
+    /// FASTSIM, in one pass over the grid (module docs: the cost is measured in
+    /// docs/performance.md).
+    pub fn evaluate_with_jacobian(
+        &self,
+        creep: &Creepage,
+        normal_force_n: f64,
+    ) -> Result<ContactJacobian> {
+        creep.validate()?;
+        let hertz = self.shape.at_load(normal_force_n)?;
+        let n = hertz.normal_force_n;
+        // a, b ∝ N^(1/3) for the fixed Hertz shape.
+        let semi_axis = |v: f64| Dual::with_gradient(v, [0.0, 0.0, 0.0, v / (3.0 * n)]);
+        let (a, b) = (semi_axis(hertz.semi_axis_a_m), semi_axis(hertz.semi_axis_b_m));
+        let (mu, dmu) = self.friction.coefficient_gradient(creep, hertz.semi_axis_a_m);
+        let mu_dual = Dual::with_gradient(mu, [dmu[0], dmu[1], dmu[2], dmu[3] * a.d[3]]);
+        let gamma = creep.to_array();
+        let f = self.force(
+            a,
+            b,
+            Dual::input(n, 3),
+            mu_dual,
+            &std::array::from_fn(|k| Dual::input(gamma[k], k)),
+        );
+        let force = TangentialForce {
+            x_n: f[0].v,
+            y_n: f[1].v,
+            spin_moment_nm: f[2].v,
+        };
+        Ok(ContactJacobian {
+            state: ContactState { hertz, mu, force },
+            jacobian: f.map(|fi| fi.d),
+        })
     }
 
     /// K and H about the steady state (creepage, load, rolling speed `speed_m_s` > 0).

@@ -38,6 +38,7 @@
 //!   puts φ in f, mixing units; DESIGN.md keeps the dimensionally clean form used here.)
 
 use crate::creepage::{Creepage, TangentialForce};
+use crate::dual::Real;
 use crate::error::{Result, invalid};
 use crate::kalker::CreepCoefficients;
 use std::f64::consts::PI;
@@ -106,24 +107,32 @@ impl FastsimParams {
 }
 
 /// A contact patch ready for FASTSIM: everything but the creepages.
+///
+/// Outside this crate `T` is `f64`; inside, the load-dependent fields also carry their
+/// derivatives (forward-mode differentiation, [`crate::ContactLaw::evaluate_with_jacobian`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Patch {
+pub struct Patch<T = f64> {
     /// Semi-axis along the rolling direction, m.
-    pub a_m: f64,
+    pub a_m: T,
     /// Lateral semi-axis, m.
-    pub b_m: f64,
+    pub b_m: T,
     /// Combined shear modulus, Pa.
     pub shear_modulus_pa: f64,
     /// Kalker's coefficients for this a/b and ν.
     pub coefficients: CreepCoefficients,
     /// Normal load, N.
-    pub normal_force_n: f64,
+    pub normal_force_n: T,
     /// Friction coefficient of the traction bound.
-    pub mu: f64,
+    pub mu: T,
 }
 
 /// The flexibilities `[L1, L2, L3]` (m/Pa) FASTSIM uses for this patch and creepage.
 pub fn flexibilities(patch: &Patch, creep: &Creepage, variant: FastsimVariant) -> [f64; 3] {
+    flexibilities_of(patch, &creep.to_array(), variant)
+}
+
+/// [`flexibilities`] over any [`Real`]; `creep` is `[ξ, η, φ]`.
+fn flexibilities_of<T: Real>(patch: &Patch<T>, creep: &[T; 3], variant: FastsimVariant) -> [T; 3] {
     let Patch {
         a_m: a,
         b_m: b,
@@ -132,25 +141,26 @@ pub fn flexibilities(patch: &Patch, creep: &Creepage, variant: FastsimVariant) -
         ..
     } = *patch;
     let l = [
-        8.0 * a / (3.0 * c.c11 * g),
-        8.0 * a / (3.0 * c.c22 * g),
-        PI * a * (a / b).sqrt() / (4.0 * c.c23 * g),
+        a * 8.0 / (3.0 * c.c11 * g),
+        a * 8.0 / (3.0 * c.c22 * g),
+        a * PI * (a / b).sqrt() / (4.0 * c.c23 * g),
     ];
     if variant == FastsimVariant::Kalker {
         return l;
     }
-    let (xi, eta) = (creep.x, creep.y);
-    let phi = creep.spin_per_m * (PI * a * a / 4.0) / (8.0 * a / 3.0);
+    let [xi, eta, spin] = *creep;
+    let phi = spin * (a * PI * a / 4.0) / (a * 8.0 / 3.0);
     let num = xi * xi + eta * eta + phi * phi;
-    if num == 0.0 {
+    if num.value() == 0.0 {
         return l;
     }
     let combined = num / (xi * xi / l[0] + eta * eta / l[1] + phi * phi / l[2]);
-    let traction = patch.mu * patch.normal_force_n / (g * a * b);
+    let traction = patch.mu * patch.normal_force_n / (a * g * b);
     let (xi_c, eta_c) = (traction / c.c11, traction / c.c22);
     let f = ((xi * xi + eta * eta) / (xi_c * xi_c + eta_c * eta_c)).sqrt();
-    let w = (f / 3.0).min(1.0);
-    l.map(|lk| (1.0 - w) * lk + w * combined)
+    let w = f / 3.0;
+    let w = if w.value() > 1.0 { T::constant(1.0) } else { w };
+    l.map(|lk| (T::constant(1.0) - w) * lk + w * combined)
 }
 
 /// Tangential force and spin moment on the wheel for a patch and creepage.
@@ -158,17 +168,34 @@ pub fn flexibilities(patch: &Patch, creep: &Creepage, variant: FastsimVariant) -
 /// Inputs are assumed valid (positive semi-axes, load, modulus and μ; finite creepages):
 /// [`crate::ContactLaw`] checks them once.
 pub fn fastsim(patch: &Patch, creep: &Creepage, params: &FastsimParams) -> TangentialForce {
-    let [l1, l2, l3] = flexibilities(patch, creep, params.variant);
+    let [x_n, y_n, spin_moment_nm] = fastsim_of(patch, &creep.to_array(), params);
+    TangentialForce {
+        x_n,
+        y_n,
+        spin_moment_nm,
+    }
+}
+
+/// [`fastsim`] over any [`Real`]: `[Fx, Fy, Mz]` for `[ξ, η, φ]`. With [`crate::dual::Dual`]
+/// the same operations carry the derivatives through the strip recursion, the saturation
+/// branch included (the gradient of the branch taken).
+pub(crate) fn fastsim_of<T: Real>(
+    patch: &Patch<T>,
+    creep: &[T; 3],
+    params: &FastsimParams,
+) -> [T; 3] {
+    let [l1, l2, l3] = flexibilities_of(patch, creep, params.variant);
     let (a, b) = (patch.a_m, patch.b_m);
-    let (kx, ky, ks) = (creep.x / l1, creep.y / l2, creep.spin_per_m / l3);
+    let (kx, ky, ks) = (creep[0] / l1, creep[1] / l2, creep[2] / l3);
     let (nx, ny) = (params.nx, params.ny);
-    let dy = 2.0 * b / ny as f64;
+    let dy = b * 2.0 / ny as f64;
     let mu_n = patch.mu * patch.normal_force_n;
     let bound_scale = match params.bound {
-        TractionBound::Parabolic => 2.0 * mu_n / (PI * a * a * a * b),
-        TractionBound::Elliptic => 1.5 * mu_n / (PI * a * a * b),
+        TractionBound::Parabolic => mu_n * 2.0 / (a * PI * a * a * b),
+        TractionBound::Elliptic => mu_n * 1.5 / (a * PI * a * b),
     };
-    let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+    let zero = T::constant(0.0);
+    let (mut fx, mut fy, mut mz) = (zero, zero, zero);
     for start in (0..ny).step_by(LANES) {
         let s = strips(start, ny, a, b, dy, nx);
         let sums = march(&s, kx, ky, ks, bound_scale, nx, params.bound);
@@ -179,62 +206,63 @@ pub fn fastsim(patch: &Patch, creep: &Creepage, params: &FastsimParams) -> Tange
             mz += area * (sums.xpy[l] - s.y[l] * sums.px[l]);
         }
     }
-    TangentialForce {
-        x_n: fx,
-        y_n: fy,
-        spin_moment_nm: mz,
-    }
+    [fx, fy, mz]
 }
 
 /// Geometry of a group of strips; unused lanes (past the last strip) have zero length.
-struct Strips {
-    y: [f64; LANES],
-    half_length: [f64; LANES],
-    dx: [f64; LANES],
+struct Strips<T> {
+    y: [T; LANES],
+    half_length: [T; LANES],
+    dx: [T; LANES],
 }
 
-fn strips(start: usize, ny: usize, a: f64, b: f64, dy: f64, nx: usize) -> Strips {
+fn strips<T: Real>(start: usize, ny: usize, a: T, b: T, dy: T, nx: usize) -> Strips<T> {
+    let zero = T::constant(0.0);
     let mut s = Strips {
-        y: [0.0; LANES],
-        half_length: [0.0; LANES],
-        dx: [0.0; LANES],
+        y: [zero; LANES],
+        half_length: [zero; LANES],
+        dx: [zero; LANES],
     };
     for l in 0..LANES {
         let j = start + l;
         if j < ny {
-            let y = -b + (j as f64 + 0.5) * dy;
-            let half = a * (1.0 - (y / b) * (y / b)).max(0.0).sqrt();
+            let y = dy * (j as f64 + 0.5) - b;
+            let t = T::constant(1.0) - (y / b) * (y / b);
+            let t = if t.value() < 0.0 { zero } else { t };
+            let half = a * t.sqrt();
             s.y[l] = y;
             s.half_length[l] = half;
-            s.dx[l] = 2.0 * half / nx as f64;
+            s.dx[l] = half * 2.0 / nx as f64;
         }
     }
     s
 }
 
-struct Sums {
-    px: [f64; LANES],
-    py: [f64; LANES],
-    xpy: [f64; LANES],
+struct Sums<T> {
+    px: [T; LANES],
+    py: [T; LANES],
+    xpy: [T; LANES],
 }
 
 /// Marches the strips from the leading edge (x = +a(y)) to the trailing edge.
-fn march(
-    s: &Strips,
-    kx: f64,
-    ky: f64,
-    ks: f64,
-    bound_scale: f64,
+#[inline(always)]
+fn march<T: Real>(
+    s: &Strips<T>,
+    kx: T,
+    ky: T,
+    ks: T,
+    bound_scale: T,
     nx: usize,
     bound: TractionBound,
-) -> Sums {
+) -> Sums<T> {
+    let zero = T::constant(0.0);
     // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); bound coefficient.
-    let mut step_x = [0.0; LANES];
-    let mut c0 = [0.0; LANES];
-    let mut c1 = [0.0; LANES];
-    let mut gb = [0.0; LANES];
-    let mut px = [0.0; LANES];
-    let mut py = [0.0; LANES];
+    let mut step_x = [zero; LANES];
+    let mut c0 = [zero; LANES];
+    let mut c1 = [zero; LANES];
+    let mut gb = [zero; LANES];
+    let mut px = [zero; LANES];
+    let mut py = [zero; LANES];
     for l in 0..LANES {
         let (dx, half, y) = (s.dx[l], s.half_length[l], s.y[l]);
         step_x[l] = (kx - ks * y) * dx;
@@ -246,13 +274,13 @@ fn march(
         };
         // Virtual values one step before the first centre (half an element from the edge):
         // the first full step then lands on the exact traction at the first centre.
-        px[l] = 0.5 * step_x[l];
-        py[l] = 0.5 * c0[l] + 0.125 * c1[l];
+        px[l] = step_x[l] * 0.5;
+        py[l] = c0[l] * 0.5 + c1[l] * 0.125;
     }
     let mut sums = Sums {
-        px: [0.0; LANES],
-        py: [0.0; LANES],
-        xpy: [0.0; LANES],
+        px: [zero; LANES],
+        py: [zero; LANES],
+        xpy: [zero; LANES],
     };
     let n = nx as f64;
     for i in 1..=nx {
@@ -268,12 +296,17 @@ fn march(
             let mut qy = py[l] - (c0[l] - c1[l] * (fi - 1.0));
             let g = gb[l] * shape;
             let r2 = qx * qx + qy * qy;
-            let scale = if r2 > g * g { g / r2.sqrt() } else { 1.0 };
+            let gv = g.value();
+            let scale = if r2.value() > gv * gv {
+                g / r2.sqrt()
+            } else {
+                T::constant(1.0)
+            };
             qx *= scale;
             qy *= scale;
             px[l] = qx;
             py[l] = qy;
-            let xc = s.half_length[l] - (fi - 0.5) * s.dx[l];
+            let xc = s.half_length[l] - s.dx[l] * (fi - 0.5);
             sums.px[l] += qx;
             sums.py[l] += qy;
             sums.xpy[l] += xc * qy;

@@ -12,6 +12,7 @@
 //! - the value of μ_s: an input.
 
 use crate::creepage::Creepage;
+use crate::dual::{Dual, Real};
 use crate::error::{Result, invalid, positive};
 
 /// A law giving the friction coefficient for the rigid creepages of a contact.
@@ -19,6 +20,9 @@ pub trait FrictionLaw: Send + Sync {
     /// The friction coefficient for creepage `creep` on a contact with semi-axis
     /// `semi_axis_a_m` (m) in the rolling direction.
     fn coefficient(&self, creep: &Creepage, semi_axis_a_m: f64) -> f64;
+    /// The coefficient and its gradient with respect to `(ξ, η, φ, a)` (the last column per
+    /// metre of semi-axis), for the contact law's Jacobian.
+    fn coefficient_gradient(&self, creep: &Creepage, semi_axis_a_m: f64) -> (f64, [f64; 4]);
     /// Checks the parameters' ranges.
     fn validate(&self) -> Result<()>;
 }
@@ -33,6 +37,9 @@ pub struct ConstantFriction {
 impl FrictionLaw for ConstantFriction {
     fn coefficient(&self, _: &Creepage, _: f64) -> f64 {
         self.mu
+    }
+    fn coefficient_gradient(&self, _: &Creepage, _: f64) -> (f64, [f64; 4]) {
+        (self.mu, [0.0; 4])
     }
     fn validate(&self) -> Result<()> {
         positive("friction.mu", self.mu, "(0, inf)").map(|_| ())
@@ -53,21 +60,41 @@ pub struct FallingFriction {
 impl FallingFriction {
     /// `γ_tot = √(γx² + γy² + (a γsp)²)`.
     pub fn combined_creepage(creep: &Creepage, semi_axis_a_m: f64) -> f64 {
-        let s = semi_axis_a_m * creep.spin_per_m;
-        (creep.x * creep.x + creep.y * creep.y + s * s).sqrt()
+        combined(&creep.to_array(), semi_axis_a_m)
     }
+
+    /// μ over any [`Real`], for `creep = [ξ, η, φ]`.
+    fn coefficient_of<T: Real>(&self, creep: &[T; 3], semi_axis_a_m: T) -> T {
+        let g = combined(creep, semi_axis_a_m);
+        // exp(−κ/γ) → 0 as γ → 0: the law starts at μ_s without a division by zero (and with
+        // zero slope: every derivative of exp(−κ/γ) vanishes there).
+        let fall = if g.value() > 0.0 {
+            (T::constant(-self.kappa) / g).exp()
+        } else {
+            T::constant(0.0)
+        };
+        (T::constant(1.0) - fall * self.lambda) * self.mu_static
+    }
+}
+
+/// `γ_tot` over any [`Real`].
+fn combined<T: Real>(creep: &[T; 3], semi_axis_a_m: T) -> T {
+    let [x, y, spin] = *creep;
+    let s = semi_axis_a_m * spin;
+    (x * x + y * y + s * s).sqrt()
 }
 
 impl FrictionLaw for FallingFriction {
     fn coefficient(&self, creep: &Creepage, semi_axis_a_m: f64) -> f64 {
-        let g = Self::combined_creepage(creep, semi_axis_a_m);
-        // exp(−κ/γ) → 0 as γ → 0: the law starts at μ_s without a division by zero.
-        let fall = if g > 0.0 {
-            (-self.kappa / g).exp()
-        } else {
-            0.0
-        };
-        self.mu_static * (1.0 - self.lambda * fall)
+        self.coefficient_of(&creep.to_array(), semi_axis_a_m)
+    }
+    fn coefficient_gradient(&self, creep: &Creepage, semi_axis_a_m: f64) -> (f64, [f64; 4]) {
+        let c = creep.to_array();
+        let mu = self.coefficient_of(
+            &std::array::from_fn(|k| Dual::input(c[k], k)),
+            Dual::input(semi_axis_a_m, 3),
+        );
+        (mu.v, mu.d)
     }
     fn validate(&self) -> Result<()> {
         positive("friction.mu_static", self.mu_static, "(0, inf)")?;
@@ -93,6 +120,12 @@ impl FrictionLaw for FrictionModel {
         match self {
             Self::Constant(f) => f.coefficient(creep, semi_axis_a_m),
             Self::Falling(f) => f.coefficient(creep, semi_axis_a_m),
+        }
+    }
+    fn coefficient_gradient(&self, creep: &Creepage, semi_axis_a_m: f64) -> (f64, [f64; 4]) {
+        match self {
+            Self::Constant(f) => f.coefficient_gradient(creep, semi_axis_a_m),
+            Self::Falling(f) => f.coefficient_gradient(creep, semi_axis_a_m),
         }
     }
     fn validate(&self) -> Result<()> {

@@ -49,6 +49,7 @@
 
 mod contact_law;
 mod creepage;
+mod dual;
 mod elliptic;
 mod error;
 mod fastsim;
@@ -57,7 +58,7 @@ mod hertz;
 mod kalker;
 mod material;
 
-pub use contact_law::{ContactLaw, ContactState, Linearisation};
+pub use contact_law::{ContactJacobian, ContactLaw, ContactState, Linearisation};
 pub use creepage::{Creepage, TangentialForce};
 pub use elliptic::complete_elliptic;
 pub use error::{ContactError, Result};

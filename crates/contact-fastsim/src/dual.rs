@@ -1,0 +1,252 @@
+//! Forward-mode differentiation: the number type FASTSIM and the friction law are written in.
+//!
+//! # Method (Griewank & Walther, *Evaluating Derivatives*, 2nd ed., SIAM 2008, ch. 3)
+//! A [`Dual`] carries a value v and its gradient d with respect to the [`N_INPUTS`] inputs of
+//! the contact law, `(ξ, η, φ, N)`. Every operation applies the chain rule to d alongside v,
+//! so a function written once over [`Real`] gives its value with `f64` and its value plus
+//! exact gradient with `Dual`, in one pass. The value part of every `Dual` operation is the
+//! very `f64` operation, so both give bit-identical values.
+//!
+//! Branches (the saturation test, `min`, `max`) are taken on the value; the gradient is that
+//! of the branch taken (one-sided at the switching point). Where √ is evaluated at exactly
+//! zero (the blend weight at ξ = η = 0, a |·| kink) the gradient is set to zero, the
+//! mean of the two one-sided slopes.
+
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub};
+
+/// Number of inputs differentiated: ξ, η, φ and the normal load N.
+pub(crate) const N_INPUTS: usize = 4;
+
+/// The arithmetic FASTSIM needs; implemented by `f64` (value only) and [`Dual`].
+pub(crate) trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+    + Mul<f64, Output = Self>
+    + Div<f64, Output = Self>
+    + AddAssign
+    + MulAssign
+{
+    /// A value that depends on no input.
+    fn constant(v: f64) -> Self;
+    /// The value.
+    fn value(self) -> f64;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Exponential.
+    fn exp(self) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn constant(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        f64::exp(self)
+    }
+}
+
+/// A value with its gradient with respect to `(ξ, η, φ, N)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Dual {
+    pub v: f64,
+    pub d: [f64; N_INPUTS],
+}
+
+impl Dual {
+    /// Input number `k` (its gradient is the k-th unit vector).
+    pub fn input(v: f64, k: usize) -> Self {
+        let mut d = [0.0; N_INPUTS];
+        d[k] = 1.0;
+        Self { v, d }
+    }
+
+    /// A value with a given gradient.
+    pub fn with_gradient(v: f64, d: [f64; N_INPUTS]) -> Self {
+        Self { v, d }
+    }
+
+    #[inline(always)]
+    fn map(self, v: f64, f: impl Fn(f64) -> f64) -> Self {
+        Self {
+            v,
+            d: self.d.map(f),
+        }
+    }
+}
+
+impl Real for Dual {
+    #[inline(always)]
+    fn constant(v: f64) -> Self {
+        Self {
+            v,
+            d: [0.0; N_INPUTS],
+        }
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self.v
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        let s = self.v.sqrt();
+        let slope = if s > 0.0 { 0.5 / s } else { 0.0 };
+        self.map(s, |d| d * slope)
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        let e = self.v.exp();
+        self.map(e, |d| d * e)
+    }
+}
+
+impl Add for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Self {
+            v: self.v + o.v,
+            d: std::array::from_fn(|k| self.d[k] + o.d[k]),
+        }
+    }
+}
+
+impl Sub for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        Self {
+            v: self.v - o.v,
+            d: std::array::from_fn(|k| self.d[k] - o.d[k]),
+        }
+    }
+}
+
+impl Mul for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        Self {
+            v: self.v * o.v,
+            d: std::array::from_fn(|k| self.d[k] * o.v + o.d[k] * self.v),
+        }
+    }
+}
+
+impl Div for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        let v = self.v / o.v;
+        Self {
+            v,
+            d: std::array::from_fn(|k| (self.d[k] - v * o.d[k]) / o.v),
+        }
+    }
+}
+
+impl Neg for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        self.map(-self.v, |d| -d)
+    }
+}
+
+impl Add<f64> for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, c: f64) -> Self {
+        Self {
+            v: self.v + c,
+            d: self.d,
+        }
+    }
+}
+
+impl Sub<f64> for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, c: f64) -> Self {
+        Self {
+            v: self.v - c,
+            d: self.d,
+        }
+    }
+}
+
+impl Mul<f64> for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, c: f64) -> Self {
+        self.map(self.v * c, |d| d * c)
+    }
+}
+
+impl Div<f64> for Dual {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, c: f64) -> Self {
+        self.map(self.v / c, |d| d / c)
+    }
+}
+
+impl AddAssign for Dual {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+
+impl MulAssign for Dual {
+    #[inline(always)]
+    fn mul_assign(&mut self, o: Self) {
+        *self = *self * o;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A function of two inputs written once over `Real`.
+    fn f<T: Real>(x: T, y: T) -> T {
+        (x * y / (y + 2.0)).sqrt() * (-x).exp() - y * 3.0
+    }
+
+    #[test]
+    fn gradient_matches_the_analytic_derivative() {
+        let (x, y) = (0.7, 1.3);
+        let got = f(Dual::input(x, 0), Dual::input(y, 1));
+        // Same value bit for bit as the f64 evaluation.
+        assert_eq!(got.v.to_bits(), f(x, y).to_bits());
+        // d/dx and d/dy of √(xy/(y+2)) e^(−x) − 3y by hand.
+        let r = (x * y / (y + 2.0)).sqrt();
+        let dx = r * (0.5 / x - 1.0) * (-x).exp();
+        let dy = r * 0.5 * (1.0 / y - 1.0 / (y + 2.0)) * (-x).exp() - 3.0;
+        assert!((got.d[0] - dx).abs() < 1e-15, "{} vs {dx}", got.d[0]);
+        assert!((got.d[1] - dy).abs() < 1e-15, "{} vs {dy}", got.d[1]);
+        assert_eq!(got.d[2..], [0.0, 0.0]);
+    }
+
+    #[test]
+    fn root_of_zero_has_no_slope() {
+        let z = Dual::input(0.0, 0).sqrt();
+        assert_eq!(z.d, [0.0; N_INPUTS]);
+    }
+}
