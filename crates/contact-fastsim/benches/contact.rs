@@ -1,5 +1,7 @@
 //! One FASTSIM call (40x40) and one full linearisation (Hertz + K + H) on the paper's tread
-//! contact (Table 1 mid-range values).
+//! contact (Table 1 mid-range values); and the time domain's choice for its Newton matrix:
+//! the force alone, the force with its exact Jacobian, and the force with four perturbed
+//! forces (what forward differences in ξ, η, φ and N cost).
 #![allow(missing_docs)]
 
 use contact_fastsim::*;
@@ -57,6 +59,27 @@ fn bench(c: &mut Criterion) {
             b.iter(|| fastsim(black_box(&patch), black_box(&creep), &p))
         });
     }
+    let n = 21e3;
+    c.bench_function("evaluate (force), 40x40 blended", |b| {
+        b.iter(|| law.evaluate(black_box(&creep), black_box(n)).unwrap())
+    });
+    c.bench_function("evaluate_with_jacobian (force + 3x4), 40x40 blended", |b| {
+        b.iter(|| {
+            law.evaluate_with_jacobian(black_box(&creep), black_box(n))
+                .unwrap()
+        })
+    });
+    c.bench_function("force + 4 perturbed forces, 40x40 blended", |b| {
+        b.iter(|| {
+            let mut f = law.evaluate(black_box(&creep), n).unwrap().force.y_n;
+            for k in 0..3 {
+                let mut g = creep.to_array();
+                g[k] += 1e-7;
+                f += law.evaluate(&Creepage::from_array(g), n).unwrap().force.y_n;
+            }
+            f + law.evaluate(&creep, n * (1.0 + 1e-7)).unwrap().force.y_n
+        })
+    });
     c.bench_function("linearise (Hertz + K + H), 40x40 blended", |b| {
         b.iter(|| {
             law.linearise(black_box(&creep), black_box(21e3), 2.75)

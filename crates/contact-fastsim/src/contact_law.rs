@@ -26,15 +26,37 @@
 //!
 //! # Exact Jacobian
 //! [`ContactLaw::evaluate_with_jacobian`] gives the force and `∂(Fx, Fy, Mz)/∂(ξ, η, φ, N)`
-//! of the same discrete function in one FASTSIM pass, by forward-mode differentiation
-//! ([`crate::dual`]): the creepages and N are the inputs; the semi-axes follow N as
-//! `∂a/∂N = a/(3N)`, `∂b/∂N = b/(3N)` (a, b ∝ N^(1/3), Johnson sect. 4.2; Kalker's
-//! coefficients depend on a/b only and are constant); μ carries its gradient from the friction
-//! law ([`FrictionLaw::coefficient_gradient`], through γ and, with spin, through a). At a
-//! state where an element of the grid switches between stick and slip the derivative is that
-//! of the branch taken (F is continuous there, its slope jumps by O(1/(nx ny))). This is what
-//! the time-domain contact solve needs for its Newton matrix; `linearise` keeps the central
-//! differences (the frequency-domain results are unchanged).
+//! of the same discrete function in one FASTSIM pass. FASTSIM runs once over forward-mode
+//! dual numbers ([`crate::dual`]) seeded in ξ, η, φ, with patch and μ held fixed: this gives
+//! `F` and `F_j = ∂F/∂γ_j|μ,N`, the saturation branch and the blended flexibilities included.
+//! The rest follows exactly from a scaling property of the discrete algorithm:
+//!
+//! - For the fixed Hertz shape, a, b ∝ s = (N/N₀)^(1/3) (Johnson sect. 4.2). Kalker's
+//!   coefficients depend on a/b only, so they do not change. The flexibilities scale as s,
+//!   and the element lengths and strip positions do too. Then
+//!   `F = G s² Ψ(ξ, η, φ s, m)` (and `Mz = G s³ Ψ_z(…)`) with the bound's scale
+//!   `m = μ N / (G s²)`. The bound coefficient is ∝ μN/(a³b)·dx² or μN/(a²b)·dx, both
+//!   ∝ m; the blend's saturation creepages are ∝ m and its spin term ∝ φ s.
+//! - Ψ is positively homogeneous of degree 1: scaling every creepage and m by λ > 0 scales
+//!   every stick increment and every bound by λ. The test `|q| > g` and the projection
+//!   `q g/|q|` commute with that scaling, and the blend weights depend on ratios only. By
+//!   Euler's theorem on homogeneous functions, `m ∂F/∂m = D := F − Σ_j γ_j F_j`.
+//!
+//! Hence, with `∂μ/∂γ_j` and `∂μ/∂a` from the friction law
+//! ([`FrictionLaw::coefficient_gradient`]; μ depends on N through a when there is spin):
+//!
+//! ```text
+//! ∂F/∂γ_j = F_j + (D/μ) ∂μ/∂γ_j
+//! N ∂F/∂N = e F + (φ/3) F_φ + D (1/3 + (a/(3μ)) ∂μ/∂a),   e = 2/3 for Fx, Fy;  1 for Mz
+//! ```
+//!
+//! D is ∂F/∂ln μ: zero in stick, F in full slip. These are identities of the discrete
+//! algorithm, not approximations, so the result is the exact derivative of what
+//! [`ContactLaw::evaluate`] computes, up to round-off. Where an element of the grid switches
+//! between stick and slip, it is the derivative of the branch taken: F is continuous there,
+//! and its slope jumps by O(1/(nx ny)). The time-domain contact solve needs this for its
+//! Newton matrix. `linearise` keeps the central differences, so the frequency-domain results
+//! do not change.
 
 use crate::creepage::{Creepage, TangentialForce};
 use crate::dual::{Dual, Real};
@@ -149,14 +171,14 @@ impl<F: FrictionLaw> ContactLaw<F> {
         self.shape.at_load(normal_force_n)
     }
 
-    /// FASTSIM on the patch of semi-axes a, b at load n with friction coefficient mu.
-    fn force<T: Real>(&self, a: T, b: T, n: T, mu: T, creep: &[T; 3]) -> [T; 3] {
+    /// FASTSIM on the patch at `hertz` with friction coefficient `mu`.
+    fn force<T: Real>(&self, hertz: &HertzContact, mu: f64, creep: &[T; 3]) -> [T; 3] {
         let patch = Patch {
-            a_m: a,
-            b_m: b,
+            a_m: hertz.semi_axis_a_m,
+            b_m: hertz.semi_axis_b_m,
             shear_modulus_pa: self.material.shear_modulus_pa,
             coefficients: self.coefficients,
-            normal_force_n: n,
+            normal_force_n: hertz.normal_force_n,
             mu,
         };
         fastsim_of(&patch, creep, &self.params)
@@ -167,13 +189,7 @@ impl<F: FrictionLaw> ContactLaw<F> {
         creep.validate()?;
         let hertz = self.shape.at_load(normal_force_n)?;
         let mu = self.friction.coefficient(creep, hertz.semi_axis_a_m);
-        let [x_n, y_n, spin_moment_nm] = self.force(
-            hertz.semi_axis_a_m,
-            hertz.semi_axis_b_m,
-            hertz.normal_force_n,
-            mu,
-            &creep.to_array(),
-        );
+        let [x_n, y_n, spin_moment_nm] = self.force(&hertz, mu, &creep.to_array());
         let force = TangentialForce {
             x_n,
             y_n,
@@ -192,20 +208,23 @@ impl<F: FrictionLaw> ContactLaw<F> {
     ) -> Result<ContactJacobian> {
         creep.validate()?;
         let hertz = self.shape.at_load(normal_force_n)?;
-        let n = hertz.normal_force_n;
-        // a, b ∝ N^(1/3) for the fixed Hertz shape.
-        let semi_axis = |v: f64| Dual::with_gradient(v, [0.0, 0.0, 0.0, v / (3.0 * n)]);
-        let (a, b) = (semi_axis(hertz.semi_axis_a_m), semi_axis(hertz.semi_axis_b_m));
-        let (mu, dmu) = self.friction.coefficient_gradient(creep, hertz.semi_axis_a_m);
-        let mu_dual = Dual::with_gradient(mu, [dmu[0], dmu[1], dmu[2], dmu[3] * a.d[3]]);
+        let (n, a) = (hertz.normal_force_n, hertz.semi_axis_a_m);
+        let (mu, dmu) = self.friction.coefficient_gradient(creep, a);
         let gamma = creep.to_array();
-        let f = self.force(
-            a,
-            b,
-            Dual::input(n, 3),
-            mu_dual,
-            &std::array::from_fn(|k| Dual::input(gamma[k], k)),
-        );
+        let f = self.force(&hertz, mu, &std::array::from_fn(|k| Dual::<3>::input(gamma[k], k)));
+        // The identities of the module docs: D = ∂F/∂ln μ by Euler's theorem.
+        let load_exponent = [2.0 / 3.0, 2.0 / 3.0, 1.0];
+        let mu_load = 1.0 / 3.0 + a * dmu[3] / (3.0 * mu);
+        let jacobian = std::array::from_fn(|r| {
+            let (fr, dr) = (f[r].v, f[r].d);
+            let d = fr - (0..3).map(|j| gamma[j] * dr[j]).sum::<f64>();
+            let mut row = [0.0; 4];
+            for j in 0..3 {
+                row[j] = dr[j] + d / mu * dmu[j];
+            }
+            row[3] = (load_exponent[r] * fr + gamma[2] * dr[2] / 3.0 + d * mu_load) / n;
+            row
+        });
         let force = TangentialForce {
             x_n: f[0].v,
             y_n: f[1].v,
@@ -213,7 +232,7 @@ impl<F: FrictionLaw> ContactLaw<F> {
         };
         Ok(ContactJacobian {
             state: ContactState { hertz, mu, force },
-            jacobian: f.map(|fi| fi.d),
+            jacobian,
         })
     }
 

@@ -1,8 +1,9 @@
 //! Forward-mode differentiation: the number type FASTSIM and the friction law are written in.
 //!
 //! # Method (Griewank & Walther, *Evaluating Derivatives*, 2nd ed., SIAM 2008, ch. 3)
-//! A [`Dual`] carries a value v and its gradient d with respect to the [`N_INPUTS`] inputs of
-//! the contact law, `(ξ, η, φ, N)`. Every operation applies the chain rule to d alongside v,
+//! A [`Dual`] carries a value v and its gradient d with respect to `N` inputs (FASTSIM: the
+//! three creepages; the friction law: the creepages and the semi-axis a). Every operation
+//! applies the chain rule to d alongside v,
 //! so a function written once over [`Real`] gives its value with `f64` and its value plus
 //! exact gradient with `Dual`, in one pass. The value part of every `Dual` operation is the
 //! very `f64` operation, so both give bit-identical values.
@@ -12,10 +13,8 @@
 //! zero (the blend weight at ξ = η = 0, a |·| kink) the gradient is set to zero, the
 //! mean of the two one-sided slopes.
 
-use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub};
-
-/// Number of inputs differentiated: ξ, η, φ and the normal load N.
-pub(crate) const N_INPUTS: usize = 4;
+use crate::fastsim::{LaneTangent, MarchTangent, NoTangent};
+use std::ops::{Add, AddAssign, Div, Mul, Sub};
 
 /// The arithmetic FASTSIM needs; implemented by `f64` (value only) and [`Dual`].
 pub(crate) trait Real:
@@ -24,13 +23,11 @@ pub(crate) trait Real:
     + Sub<Output = Self>
     + Mul<Output = Self>
     + Div<Output = Self>
-    + Neg<Output = Self>
     + Add<f64, Output = Self>
     + Sub<f64, Output = Self>
     + Mul<f64, Output = Self>
     + Div<f64, Output = Self>
     + AddAssign
-    + MulAssign
 {
     /// A value that depends on no input.
     fn constant(v: f64) -> Self;
@@ -40,6 +37,8 @@ pub(crate) trait Real:
     fn sqrt(self) -> Self;
     /// Exponential.
     fn exp(self) -> Self;
+    /// How FASTSIM's march carries the derivatives of a group of strips.
+    type March: MarchTangent<Self>;
 }
 
 impl Real for f64 {
@@ -59,25 +58,21 @@ impl Real for f64 {
     fn exp(self) -> Self {
         f64::exp(self)
     }
+    type March = NoTangent;
 }
 
-/// A value with its gradient with respect to `(ξ, η, φ, N)`.
+/// A value with its gradient with respect to `N` inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Dual {
+pub(crate) struct Dual<const N: usize> {
     pub v: f64,
-    pub d: [f64; N_INPUTS],
+    pub d: [f64; N],
 }
 
-impl Dual {
+impl<const N: usize> Dual<N> {
     /// Input number `k` (its gradient is the k-th unit vector).
     pub fn input(v: f64, k: usize) -> Self {
-        let mut d = [0.0; N_INPUTS];
+        let mut d = [0.0; N];
         d[k] = 1.0;
-        Self { v, d }
-    }
-
-    /// A value with a given gradient.
-    pub fn with_gradient(v: f64, d: [f64; N_INPUTS]) -> Self {
         Self { v, d }
     }
 
@@ -90,13 +85,10 @@ impl Dual {
     }
 }
 
-impl Real for Dual {
+impl<const N: usize> Real for Dual<N> {
     #[inline(always)]
     fn constant(v: f64) -> Self {
-        Self {
-            v,
-            d: [0.0; N_INPUTS],
-        }
+        Self { v, d: [0.0; N] }
     }
     #[inline(always)]
     fn value(self) -> f64 {
@@ -113,9 +105,10 @@ impl Real for Dual {
         let e = self.v.exp();
         self.map(e, |d| d * e)
     }
+    type March = LaneTangent<N>;
 }
 
-impl Add for Dual {
+impl<const N: usize> Add for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
@@ -126,7 +119,7 @@ impl Add for Dual {
     }
 }
 
-impl Sub for Dual {
+impl<const N: usize> Sub for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
@@ -137,7 +130,7 @@ impl Sub for Dual {
     }
 }
 
-impl Mul for Dual {
+impl<const N: usize> Mul for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
@@ -148,7 +141,7 @@ impl Mul for Dual {
     }
 }
 
-impl Div for Dual {
+impl<const N: usize> Div for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn div(self, o: Self) -> Self {
@@ -160,15 +153,7 @@ impl Div for Dual {
     }
 }
 
-impl Neg for Dual {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        self.map(-self.v, |d| -d)
-    }
-}
-
-impl Add<f64> for Dual {
+impl<const N: usize> Add<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, c: f64) -> Self {
@@ -179,7 +164,7 @@ impl Add<f64> for Dual {
     }
 }
 
-impl Sub<f64> for Dual {
+impl<const N: usize> Sub<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, c: f64) -> Self {
@@ -190,7 +175,7 @@ impl Sub<f64> for Dual {
     }
 }
 
-impl Mul<f64> for Dual {
+impl<const N: usize> Mul<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, c: f64) -> Self {
@@ -198,7 +183,7 @@ impl Mul<f64> for Dual {
     }
 }
 
-impl Div<f64> for Dual {
+impl<const N: usize> Div<f64> for Dual<N> {
     type Output = Self;
     #[inline(always)]
     fn div(self, c: f64) -> Self {
@@ -206,17 +191,10 @@ impl Div<f64> for Dual {
     }
 }
 
-impl AddAssign for Dual {
+impl<const N: usize> AddAssign for Dual<N> {
     #[inline(always)]
     fn add_assign(&mut self, o: Self) {
         *self = *self + o;
-    }
-}
-
-impl MulAssign for Dual {
-    #[inline(always)]
-    fn mul_assign(&mut self, o: Self) {
-        *self = *self * o;
     }
 }
 
@@ -226,18 +204,19 @@ mod tests {
 
     /// A function of two inputs written once over `Real`.
     fn f<T: Real>(x: T, y: T) -> T {
-        (x * y / (y + 2.0)).sqrt() * (-x).exp() - y * 3.0
+        (x * y / (y + 2.0)).sqrt() * (T::constant(0.0) - x).exp() - y * 3.0 + T::constant(0.5) / x
     }
 
     #[test]
     fn gradient_matches_the_analytic_derivative() {
         let (x, y) = (0.7, 1.3);
-        let got = f(Dual::input(x, 0), Dual::input(y, 1));
+        let got = f(Dual::<4>::input(x, 0), Dual::input(y, 1));
         // Same value bit for bit as the f64 evaluation.
         assert_eq!(got.v.to_bits(), f(x, y).to_bits());
         // d/dx and d/dy of √(xy/(y+2)) e^(−x) − 3y by hand.
         let r = (x * y / (y + 2.0)).sqrt();
         let dx = r * (0.5 / x - 1.0) * (-x).exp();
+        let dx = dx - 0.5 / (x * x);
         let dy = r * 0.5 * (1.0 / y - 1.0 / (y + 2.0)) * (-x).exp() - 3.0;
         assert!((got.d[0] - dx).abs() < 1e-15, "{} vs {dx}", got.d[0]);
         assert!((got.d[1] - dy).abs() < 1e-15, "{} vs {dy}", got.d[1]);
@@ -246,7 +225,7 @@ mod tests {
 
     #[test]
     fn root_of_zero_has_no_slope() {
-        let z = Dual::input(0.0, 0).sqrt();
-        assert_eq!(z.d, [0.0; N_INPUTS]);
+        let z = Dual::<3>::input(0.0, 0).sqrt();
+        assert_eq!(z.d, [0.0; 3]);
     }
 }

@@ -38,7 +38,7 @@
 //!   puts φ in f, mixing units; DESIGN.md keeps the dimensionally clean form used here.)
 
 use crate::creepage::{Creepage, TangentialForce};
-use crate::dual::Real;
+use crate::dual::{Dual, Real};
 use crate::error::{Result, invalid};
 use crate::kalker::CreepCoefficients;
 use std::f64::consts::PI;
@@ -107,23 +107,20 @@ impl FastsimParams {
 }
 
 /// A contact patch ready for FASTSIM: everything but the creepages.
-///
-/// Outside this crate `T` is `f64`; inside, the load-dependent fields also carry their
-/// derivatives (forward-mode differentiation, [`crate::ContactLaw::evaluate_with_jacobian`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Patch<T = f64> {
+pub struct Patch {
     /// Semi-axis along the rolling direction, m.
-    pub a_m: T,
+    pub a_m: f64,
     /// Lateral semi-axis, m.
-    pub b_m: T,
+    pub b_m: f64,
     /// Combined shear modulus, Pa.
     pub shear_modulus_pa: f64,
     /// Kalker's coefficients for this a/b and ν.
     pub coefficients: CreepCoefficients,
     /// Normal load, N.
-    pub normal_force_n: T,
+    pub normal_force_n: f64,
     /// Friction coefficient of the traction bound.
-    pub mu: T,
+    pub mu: f64,
 }
 
 /// The flexibilities `[L1, L2, L3]` (m/Pa) FASTSIM uses for this patch and creepage.
@@ -131,8 +128,9 @@ pub fn flexibilities(patch: &Patch, creep: &Creepage, variant: FastsimVariant) -
     flexibilities_of(patch, &creep.to_array(), variant)
 }
 
-/// [`flexibilities`] over any [`Real`]; `creep` is `[ξ, η, φ]`.
-fn flexibilities_of<T: Real>(patch: &Patch<T>, creep: &[T; 3], variant: FastsimVariant) -> [T; 3] {
+/// [`flexibilities`] over any [`Real`] creepage `[ξ, η, φ]`.
+#[inline(always)]
+fn flexibilities_of<T: Real>(patch: &Patch, creep: &[T; 3], variant: FastsimVariant) -> [T; 3] {
     let Patch {
         a_m: a,
         b_m: b,
@@ -141,21 +139,21 @@ fn flexibilities_of<T: Real>(patch: &Patch<T>, creep: &[T; 3], variant: FastsimV
         ..
     } = *patch;
     let l = [
-        a * 8.0 / (3.0 * c.c11 * g),
-        a * 8.0 / (3.0 * c.c22 * g),
-        a * PI * (a / b).sqrt() / (4.0 * c.c23 * g),
+        8.0 * a / (3.0 * c.c11 * g),
+        8.0 * a / (3.0 * c.c22 * g),
+        PI * a * (a / b).sqrt() / (4.0 * c.c23 * g),
     ];
     if variant == FastsimVariant::Kalker {
-        return l;
+        return l.map(T::constant);
     }
     let [xi, eta, spin] = *creep;
-    let phi = spin * (a * PI * a / 4.0) / (a * 8.0 / 3.0);
+    let phi = spin * (PI * a * a / 4.0) / (8.0 * a / 3.0);
     let num = xi * xi + eta * eta + phi * phi;
     if num.value() == 0.0 {
-        return l;
+        return l.map(T::constant);
     }
     let combined = num / (xi * xi / l[0] + eta * eta / l[1] + phi * phi / l[2]);
-    let traction = patch.mu * patch.normal_force_n / (a * g * b);
+    let traction = patch.mu * patch.normal_force_n / (g * a * b);
     let (xi_c, eta_c) = (traction / c.c11, traction / c.c22);
     let f = ((xi * xi + eta * eta) / (xi_c * xi_c + eta_c * eta_c)).sqrt();
     let w = f / 3.0;
@@ -176,11 +174,12 @@ pub fn fastsim(patch: &Patch, creep: &Creepage, params: &FastsimParams) -> Tange
     }
 }
 
-/// [`fastsim`] over any [`Real`]: `[Fx, Fy, Mz]` for `[ξ, η, φ]`. With [`crate::dual::Dual`]
-/// the same operations carry the derivatives through the strip recursion, the saturation
-/// branch included (the gradient of the branch taken).
+/// [`fastsim`] over any [`Real`] creepage: `[Fx, Fy, Mz]` for `[ξ, η, φ]`. With
+/// [`crate::dual::Dual`] the same operations carry `∂/∂(ξ, η, φ)` at fixed patch and μ through
+/// the strip recursion, the saturation branch included (the gradient of the branch taken).
+#[inline(always)]
 pub(crate) fn fastsim_of<T: Real>(
-    patch: &Patch<T>,
+    patch: &Patch,
     creep: &[T; 3],
     params: &FastsimParams,
 ) -> [T; 3] {
@@ -188,11 +187,11 @@ pub(crate) fn fastsim_of<T: Real>(
     let (a, b) = (patch.a_m, patch.b_m);
     let (kx, ky, ks) = (creep[0] / l1, creep[1] / l2, creep[2] / l3);
     let (nx, ny) = (params.nx, params.ny);
-    let dy = b * 2.0 / ny as f64;
+    let dy = 2.0 * b / ny as f64;
     let mu_n = patch.mu * patch.normal_force_n;
     let bound_scale = match params.bound {
-        TractionBound::Parabolic => mu_n * 2.0 / (a * PI * a * a * b),
-        TractionBound::Elliptic => mu_n * 1.5 / (a * PI * a * b),
+        TractionBound::Parabolic => 2.0 * mu_n / (PI * a * a * a * b),
+        TractionBound::Elliptic => 1.5 * mu_n / (PI * a * a * b),
     };
     let zero = T::constant(0.0);
     let (mut fx, mut fy, mut mz) = (zero, zero, zero);
@@ -201,38 +200,35 @@ pub(crate) fn fastsim_of<T: Real>(
         let sums = march(&s, kx, ky, ks, bound_scale, nx, params.bound);
         for l in 0..LANES {
             let area = dy * s.dx[l];
-            fx += area * sums.px[l];
-            fy += area * sums.py[l];
-            mz += area * (sums.xpy[l] - s.y[l] * sums.px[l]);
+            fx += sums.px[l] * area;
+            fy += sums.py[l] * area;
+            mz += (sums.xpy[l] - sums.px[l] * s.y[l]) * area;
         }
     }
     [fx, fy, mz]
 }
 
 /// Geometry of a group of strips; unused lanes (past the last strip) have zero length.
-struct Strips<T> {
-    y: [T; LANES],
-    half_length: [T; LANES],
-    dx: [T; LANES],
+struct Strips {
+    y: [f64; LANES],
+    half_length: [f64; LANES],
+    dx: [f64; LANES],
 }
 
-fn strips<T: Real>(start: usize, ny: usize, a: T, b: T, dy: T, nx: usize) -> Strips<T> {
-    let zero = T::constant(0.0);
+fn strips(start: usize, ny: usize, a: f64, b: f64, dy: f64, nx: usize) -> Strips {
     let mut s = Strips {
-        y: [zero; LANES],
-        half_length: [zero; LANES],
-        dx: [zero; LANES],
+        y: [0.0; LANES],
+        half_length: [0.0; LANES],
+        dx: [0.0; LANES],
     };
     for l in 0..LANES {
         let j = start + l;
         if j < ny {
-            let y = dy * (j as f64 + 0.5) - b;
-            let t = T::constant(1.0) - (y / b) * (y / b);
-            let t = if t.value() < 0.0 { zero } else { t };
-            let half = a * t.sqrt();
+            let y = -b + (j as f64 + 0.5) * dy;
+            let half = a * (1.0 - (y / b) * (y / b)).max(0.0).sqrt();
             s.y[l] = y;
             s.half_length[l] = half;
-            s.dx[l] = half * 2.0 / nx as f64;
+            s.dx[l] = 2.0 * half / nx as f64;
         }
     }
     s
@@ -244,43 +240,168 @@ struct Sums<T> {
     xpy: [T; LANES],
 }
 
+/// The derivatives the march carries alongside the tractions of a group of strips.
+///
+/// Given the tractions, the derivative recursion is linear: `dq = dp − d(step)` and, where
+/// the element slides onto the bound (`q' = s q`, s = g/|q|, |q'| = g), the derivative of the
+/// projection `dq' = s (dq − û (û·dq)) = s dq − (s/g²) q' (q'·dq)`; in stick s = 1 and the
+/// second term vanishes. The march hands each element's tractions, s and `(s/g²) q'` (0 in
+/// stick) to [`Self::element`], branch-free across the lanes.
+pub(crate) trait MarchTangent<T>: Sized {
+    /// The derivatives of the per-lane increments: the px step, and py's `c0 − c1 (i − 1)`.
+    fn new(step_x: &[T; LANES], c0: &[T; LANES], c1: &[T; LANES]) -> Self;
+    /// One element at centre `fi` (1-based) of every lane.
+    fn element(&mut self, fi: f64, element: &Element);
+    /// Lane l's sums `(Σ px, Σ py, Σ x py)` with their values.
+    fn sums(&self, l: usize, values: [f64; 3]) -> [T; 3];
+}
+
+/// One element of every lane, after the bound.
+pub(crate) struct Element {
+    qx: [f64; LANES],
+    qy: [f64; LANES],
+    scale: [f64; LANES],
+    /// `(s/g²) q'` where the element slides, 0 in stick.
+    slide_x: [f64; LANES],
+    slide_y: [f64; LANES],
+    xc: [f64; LANES],
+}
+
+/// The force alone: no derivatives (every method compiles to nothing).
+pub(crate) struct NoTangent;
+
+impl MarchTangent<f64> for NoTangent {
+    #[inline(always)]
+    fn new(_: &[f64; LANES], _: &[f64; LANES], _: &[f64; LANES]) -> Self {
+        Self
+    }
+    #[inline(always)]
+    fn element(&mut self, _: f64, _: &Element) {}
+    #[inline(always)]
+    fn sums(&self, _: usize, values: [f64; 3]) -> [f64; 3] {
+        values
+    }
+}
+
+/// Derivatives with respect to N inputs, one row of lanes per input.
+pub(crate) struct LaneTangent<const N: usize> {
+    step_x: [[f64; LANES]; N],
+    c0: [[f64; LANES]; N],
+    c1: [[f64; LANES]; N],
+    px: [[f64; LANES]; N],
+    py: [[f64; LANES]; N],
+    sum_px: [[f64; LANES]; N],
+    sum_py: [[f64; LANES]; N],
+    sum_xpy: [[f64; LANES]; N],
+}
+
+impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
+    #[inline(always)]
+    fn new(step_x: &[Dual<N>; LANES], c0: &[Dual<N>; LANES], c1: &[Dual<N>; LANES]) -> Self {
+        let rows = |x: &[Dual<N>; LANES]| -> [[f64; LANES]; N] {
+            std::array::from_fn(|k| std::array::from_fn(|l| x[l].d[k]))
+        };
+        let (step_x, c0, c1) = (rows(step_x), rows(c0), rows(c1));
+        // The virtual start values of `march`, differentiated.
+        let px = step_x.map(|r| r.map(|v| v * 0.5));
+        let py = std::array::from_fn(|k| {
+            std::array::from_fn(|l| c0[k][l] * 0.5 + c1[k][l] * 0.125)
+        });
+        let zero = [[0.0; LANES]; N];
+        Self {
+            step_x,
+            c0,
+            c1,
+            px,
+            py,
+            sum_px: zero,
+            sum_py: zero,
+            sum_xpy: zero,
+        }
+    }
+
+    #[inline(always)]
+    fn element(&mut self, fi: f64, e: &Element) {
+        for k in 0..N {
+            for l in 0..LANES {
+                let dqx = self.px[k][l] - self.step_x[k][l];
+                let dqy = self.py[k][l] - (self.c0[k][l] - self.c1[k][l] * (fi - 1.0));
+                let dot = e.qx[l] * dqx + e.qy[l] * dqy;
+                let dx = e.scale[l] * dqx - e.slide_x[l] * dot;
+                let dy = e.scale[l] * dqy - e.slide_y[l] * dot;
+                self.px[k][l] = dx;
+                self.py[k][l] = dy;
+                self.sum_px[k][l] += dx;
+                self.sum_py[k][l] += dy;
+                self.sum_xpy[k][l] += e.xc[l] * dy;
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn sums(&self, l: usize, values: [f64; 3]) -> [Dual<N>; 3] {
+        let [px, py, xpy] = values;
+        [
+            (px, &self.sum_px),
+            (py, &self.sum_py),
+            (xpy, &self.sum_xpy),
+        ]
+        .map(|(v, rows)| Dual {
+            v,
+            d: std::array::from_fn(|k| rows[k][l]),
+        })
+    }
+}
+
 /// Marches the strips from the leading edge (x = +a(y)) to the trailing edge.
 #[inline(always)]
 fn march<T: Real>(
-    s: &Strips<T>,
+    s: &Strips,
     kx: T,
     ky: T,
     ks: T,
-    bound_scale: T,
+    bound_scale: f64,
     nx: usize,
     bound: TractionBound,
 ) -> Sums<T> {
     let zero = T::constant(0.0);
     // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); bound coefficient.
-    let mut step_x = [zero; LANES];
-    let mut c0 = [zero; LANES];
-    let mut c1 = [zero; LANES];
-    let mut gb = [zero; LANES];
-    let mut px = [zero; LANES];
-    let mut py = [zero; LANES];
+    let mut step_t = [zero; LANES];
+    let mut c0_t = [zero; LANES];
+    let mut c1_t = [zero; LANES];
+    let mut gb = [0.0; LANES];
     for l in 0..LANES {
         let (dx, half, y) = (s.dx[l], s.half_length[l], s.y[l]);
-        step_x[l] = (kx - ks * y) * dx;
-        c0[l] = dx * (ky + ks * half);
-        c1[l] = ks * dx * dx;
+        step_t[l] = (kx - ks * y) * dx;
+        c0_t[l] = (ky + ks * half) * dx;
+        c1_t[l] = ks * dx * dx;
         gb[l] = match bound {
             TractionBound::Parabolic => bound_scale * dx * dx,
             TractionBound::Elliptic => bound_scale * dx,
         };
-        // Virtual values one step before the first centre (half an element from the edge):
-        // the first full step then lands on the exact traction at the first centre.
-        px[l] = step_x[l] * 0.5;
-        py[l] = c0[l] * 0.5 + c1[l] * 0.125;
     }
+    let mut tangent = T::March::new(&step_t, &c0_t, &c1_t);
+    let (step_x, c0, c1) = (
+        step_t.map(T::value),
+        c0_t.map(T::value),
+        c1_t.map(T::value),
+    );
+    // Virtual values one step before the first centre (half an element from the edge): the
+    // first full step then lands on the exact traction at the first centre.
+    let mut px: [f64; LANES] = std::array::from_fn(|l| 0.5 * step_x[l]);
+    let mut py: [f64; LANES] = std::array::from_fn(|l| 0.5 * c0[l] + 0.125 * c1[l]);
     let mut sums = Sums {
-        px: [zero; LANES],
-        py: [zero; LANES],
-        xpy: [zero; LANES],
+        px: [0.0; LANES],
+        py: [0.0; LANES],
+        xpy: [0.0; LANES],
+    };
+    let mut e = Element {
+        qx: [0.0; LANES],
+        qy: [0.0; LANES],
+        scale: [1.0; LANES],
+        slide_x: [0.0; LANES],
+        slide_y: [0.0; LANES],
+        xc: [0.0; LANES],
     };
     let n = nx as f64;
     for i in 1..=nx {
@@ -296,21 +417,34 @@ fn march<T: Real>(
             let mut qy = py[l] - (c0[l] - c1[l] * (fi - 1.0));
             let g = gb[l] * shape;
             let r2 = qx * qx + qy * qy;
-            let gv = g.value();
-            let scale = if r2.value() > gv * gv {
-                g / r2.sqrt()
-            } else {
-                T::constant(1.0)
-            };
+            let sliding = r2 > g * g;
+            let scale = if sliding { g / r2.sqrt() } else { 1.0 };
             qx *= scale;
             qy *= scale;
             px[l] = qx;
             py[l] = qy;
-            let xc = s.half_length[l] - s.dx[l] * (fi - 0.5);
+            let xc = s.half_length[l] - (fi - 0.5) * s.dx[l];
             sums.px[l] += qx;
             sums.py[l] += qy;
             sums.xpy[l] += xc * qy;
+            e.qx[l] = qx;
+            e.qy[l] = qy;
+            e.scale[l] = scale;
+            let slide = if sliding { scale / (g * g) } else { 0.0 };
+            e.slide_x[l] = slide * qx;
+            e.slide_y[l] = slide * qy;
+            e.xc[l] = xc;
         }
+        tangent.element(fi, &e);
     }
-    sums
+    let mut out = Sums {
+        px: [zero; LANES],
+        py: [zero; LANES],
+        xpy: [zero; LANES],
+    };
+    for l in 0..LANES {
+        [out.px[l], out.py[l], out.xpy[l]] =
+            tangent.sums(l, [sums.px[l], sums.py[l], sums.xpy[l]]);
+    }
+    out
 }

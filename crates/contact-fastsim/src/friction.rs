@@ -91,7 +91,7 @@ impl FrictionLaw for FallingFriction {
     fn coefficient_gradient(&self, creep: &Creepage, semi_axis_a_m: f64) -> (f64, [f64; 4]) {
         let c = creep.to_array();
         let mu = self.coefficient_of(
-            &std::array::from_fn(|k| Dual::input(c[k], k)),
+            &std::array::from_fn(|k| Dual::<4>::input(c[k], k)),
             Dual::input(semi_axis_a_m, 3),
         );
         (mu.v, mu.d)
