@@ -4,50 +4,24 @@
 //! forces (what forward differences in ξ, η, φ and N cost).
 #![allow(missing_docs)]
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::{TREAD_LOAD_N, force_and_four_differences, tread};
 use contact_fastsim::*;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
-fn tread() -> (ContactLaw<FallingFriction>, Creepage) {
-    let material = ContactMaterial::same(&ElasticMaterial::STEEL).unwrap();
-    let geometry = ContactGeometry::Radii(PrincipalRadii {
-        wheel_rolling_m: 0.34,
-        wheel_transverse_m: None,
-        rail_transverse_m: Some(0.3),
-        rail_rolling_m: None,
-    });
-    let friction = FallingFriction {
-        mu_static: 0.3,
-        lambda: 0.8,
-        kappa: 0.05,
-    };
-    let law = ContactLaw::new(
-        &geometry,
-        material,
-        21e3,
-        friction,
-        FastsimParams::default(),
-    )
-    .unwrap();
-    (
-        law,
-        Creepage {
-            x: 0.0048,
-            y: -0.054,
-            spin_per_m: 0.15,
-        },
-    )
-}
-
 fn bench(c: &mut Criterion) {
     let (law, creep) = tread();
-    let hz = law.hertz(21e3).unwrap();
+    let n = TREAD_LOAD_N;
+    let hz = law.hertz(n).unwrap();
     let patch = Patch {
         a_m: hz.semi_axis_a_m,
         b_m: hz.semi_axis_b_m,
         shear_modulus_pa: ElasticMaterial::STEEL.shear_modulus(),
         coefficients: law.coefficients(),
-        normal_force_n: 21e3,
+        normal_force_n: n,
         mu: 0.25,
     };
     for variant in [FastsimVariant::Kalker, FastsimVariant::Blended] {
@@ -59,7 +33,6 @@ fn bench(c: &mut Criterion) {
             b.iter(|| fastsim(black_box(&patch), black_box(&creep), &p))
         });
     }
-    let n = 21e3;
     c.bench_function("evaluate (force), 40x40 blended", |b| {
         b.iter(|| law.evaluate(black_box(&creep), black_box(n)).unwrap())
     });
@@ -70,19 +43,11 @@ fn bench(c: &mut Criterion) {
         })
     });
     c.bench_function("force + 4 perturbed forces, 40x40 blended", |b| {
-        b.iter(|| {
-            let mut f = law.evaluate(black_box(&creep), n).unwrap().force.y_n;
-            for k in 0..3 {
-                let mut g = creep.to_array();
-                g[k] += 1e-7;
-                f += law.evaluate(&Creepage::from_array(g), n).unwrap().force.y_n;
-            }
-            f + law.evaluate(&creep, n * (1.0 + 1e-7)).unwrap().force.y_n
-        })
+        b.iter(|| force_and_four_differences(&law, black_box(&creep), black_box(n)).unwrap())
     });
     c.bench_function("linearise (Hertz + K + H), 40x40 blended", |b| {
         b.iter(|| {
-            law.linearise(black_box(&creep), black_box(21e3), 2.75)
+            law.linearise(black_box(&creep), black_box(n), 2.75)
                 .unwrap()
         })
     });

@@ -211,7 +211,11 @@ impl<F: FrictionLaw> ContactLaw<F> {
         let (n, a) = (hertz.normal_force_n, hertz.semi_axis_a_m);
         let (mu, dmu) = self.friction.coefficient_gradient(creep, a);
         let gamma = creep.to_array();
-        let f = self.force(&hertz, mu, &std::array::from_fn(|k| Dual::<3>::input(gamma[k], k)));
+        let f = self.force(
+            &hertz,
+            mu,
+            &std::array::from_fn(|k| Dual::<3>::input(gamma[k], k)),
+        );
         // The identities of the module docs: D = ∂F/∂ln μ by Euler's theorem.
         let load_exponent = [2.0 / 3.0, 2.0 / 3.0, 1.0];
         let mu_load = 1.0 / 3.0 + a * dmu[3] / (3.0 * mu);

@@ -3,10 +3,13 @@
 //! # Method (Griewank & Walther, *Evaluating Derivatives*, 2nd ed., SIAM 2008, ch. 3)
 //! A [`Dual`] carries a value v and its gradient d with respect to `N` inputs (FASTSIM: the
 //! three creepages; the friction law: the creepages and the semi-axis a). Every operation
-//! applies the chain rule to d alongside v,
-//! so a function written once over [`Real`] gives its value with `f64` and its value plus
-//! exact gradient with `Dual`, in one pass. The value part of every `Dual` operation is the
+//! applies the chain rule to d alongside v, so a function written once over [`Real`] gives
+//! its value with `f64` and its value plus exact gradient with `Dual`, in one pass. The value part of every `Dual` operation is the
 //! very `f64` operation, so both give bit-identical values.
+//!
+//! FASTSIM's march along the strips, where nearly all the work is, does not use `Dual`
+//! element by element: its derivative recursion is linear given the tractions, and
+//! [`Real::March`] carries it per lane (`crate::fastsim::MarchTangent`; nothing for `f64`).
 //!
 //! Branches (the saturation test, `min`, `max`) are taken on the value; the gradient is that
 //! of the branch taken (one-sided at the switching point). Where √ is evaluated at exactly
@@ -23,8 +26,6 @@ pub(crate) trait Real:
     + Sub<Output = Self>
     + Mul<Output = Self>
     + Div<Output = Self>
-    + Add<f64, Output = Self>
-    + Sub<f64, Output = Self>
     + Mul<f64, Output = Self>
     + Div<f64, Output = Self>
     + AddAssign
@@ -130,6 +131,8 @@ impl<const N: usize> Sub for Dual<N> {
     }
 }
 
+// The product rule needs `+` inside `*`.
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl<const N: usize> Mul for Dual<N> {
     type Output = Self;
     #[inline(always)]
@@ -141,6 +144,8 @@ impl<const N: usize> Mul for Dual<N> {
     }
 }
 
+// The quotient rule needs `−` and `×` inside `/`.
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl<const N: usize> Div for Dual<N> {
     type Output = Self;
     #[inline(always)]
@@ -149,28 +154,6 @@ impl<const N: usize> Div for Dual<N> {
         Self {
             v,
             d: std::array::from_fn(|k| (self.d[k] - v * o.d[k]) / o.v),
-        }
-    }
-}
-
-impl<const N: usize> Add<f64> for Dual<N> {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, c: f64) -> Self {
-        Self {
-            v: self.v + c,
-            d: self.d,
-        }
-    }
-}
-
-impl<const N: usize> Sub<f64> for Dual<N> {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, c: f64) -> Self {
-        Self {
-            v: self.v - c,
-            d: self.d,
         }
     }
 }
@@ -204,16 +187,19 @@ mod tests {
 
     /// A function of two inputs written once over `Real`.
     fn f<T: Real>(x: T, y: T) -> T {
-        (x * y / (y + 2.0)).sqrt() * (T::constant(0.0) - x).exp() - y * 3.0 + T::constant(0.5) / x
+        (x * y / (y + T::constant(2.0))).sqrt() * (T::constant(0.0) - x).exp() - y * 3.0
+            + T::constant(0.5) / x
     }
 
     #[test]
+    // Exact zeros: the inputs the function does not depend on.
+    #[allow(clippy::float_cmp)]
     fn gradient_matches_the_analytic_derivative() {
         let (x, y) = (0.7, 1.3);
         let got = f(Dual::<4>::input(x, 0), Dual::input(y, 1));
         // Same value bit for bit as the f64 evaluation.
         assert_eq!(got.v.to_bits(), f(x, y).to_bits());
-        // d/dx and d/dy of √(xy/(y+2)) e^(−x) − 3y by hand.
+        // d/dx and d/dy of √(xy/(y+2)) e^(−x) − 3y + 1/(2x) by hand.
         let r = (x * y / (y + 2.0)).sqrt();
         let dx = r * (0.5 / x - 1.0) * (-x).exp();
         let dx = dx - 0.5 / (x * x);
@@ -224,6 +210,8 @@ mod tests {
     }
 
     #[test]
+    // Exactly zero is the convention being tested.
+    #[allow(clippy::float_cmp)]
     fn root_of_zero_has_no_slope() {
         let z = Dual::<3>::input(0.0, 0).sqrt();
         assert_eq!(z.d, [0.0; 3]);

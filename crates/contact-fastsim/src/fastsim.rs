@@ -178,11 +178,7 @@ pub fn fastsim(patch: &Patch, creep: &Creepage, params: &FastsimParams) -> Tange
 /// [`crate::dual::Dual`] the same operations carry `∂/∂(ξ, η, φ)` at fixed patch and μ through
 /// the strip recursion, the saturation branch included (the gradient of the branch taken).
 #[inline(always)]
-pub(crate) fn fastsim_of<T: Real>(
-    patch: &Patch,
-    creep: &[T; 3],
-    params: &FastsimParams,
-) -> [T; 3] {
+pub(crate) fn fastsim_of<T: Real>(patch: &Patch, creep: &[T; 3], params: &FastsimParams) -> [T; 3] {
     let [l1, l2, l3] = flexibilities_of(patch, creep, params.variant);
     let (a, b) = (patch.a_m, patch.b_m);
     let (kx, ky, ks) = (creep[0] / l1, creep[1] / l2, creep[2] / l3);
@@ -304,9 +300,8 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
         let (step_x, c0, c1) = (rows(step_x), rows(c0), rows(c1));
         // The virtual start values of `march`, differentiated.
         let px = step_x.map(|r| r.map(|v| v * 0.5));
-        let py = std::array::from_fn(|k| {
-            std::array::from_fn(|l| c0[k][l] * 0.5 + c1[k][l] * 0.125)
-        });
+        let py =
+            std::array::from_fn(|k| std::array::from_fn(|l| c0[k][l] * 0.5 + c1[k][l] * 0.125));
         let zero = [[0.0; LANES]; N];
         Self {
             step_x,
@@ -341,12 +336,7 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
     #[inline(always)]
     fn sums(&self, l: usize, values: [f64; 3]) -> [Dual<N>; 3] {
         let [px, py, xpy] = values;
-        [
-            (px, &self.sum_px),
-            (py, &self.sum_py),
-            (xpy, &self.sum_xpy),
-        ]
-        .map(|(v, rows)| Dual {
+        [(px, &self.sum_px), (py, &self.sum_py), (xpy, &self.sum_xpy)].map(|(v, rows)| Dual {
             v,
             d: std::array::from_fn(|k| rows[k][l]),
         })
@@ -381,11 +371,7 @@ fn march<T: Real>(
         };
     }
     let mut tangent = T::March::new(&step_t, &c0_t, &c1_t);
-    let (step_x, c0, c1) = (
-        step_t.map(T::value),
-        c0_t.map(T::value),
-        c1_t.map(T::value),
-    );
+    let (step_x, c0, c1) = (step_t.map(T::value), c0_t.map(T::value), c1_t.map(T::value));
     // Virtual values one step before the first centre (half an element from the edge): the
     // first full step then lands on the exact traction at the first centre.
     let mut px: [f64; LANES] = std::array::from_fn(|l| 0.5 * step_x[l]);
@@ -443,8 +429,7 @@ fn march<T: Real>(
         xpy: [zero; LANES],
     };
     for l in 0..LANES {
-        [out.px[l], out.py[l], out.xpy[l]] =
-            tangent.sums(l, [sums.px[l], sums.py[l], sums.xpy[l]]);
+        [out.px[l], out.py[l], out.xpy[l]] = tangent.sums(l, [sums.px[l], sums.py[l], sums.xpy[l]]);
     }
     out
 }

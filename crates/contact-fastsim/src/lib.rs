@@ -19,6 +19,11 @@
 //! 5. **Linearised contact law** ([`ContactLaw::linearise`]): `dF_t = K dV^s + H dF_3` with
 //!    `K = (1/V0) ∂F_t/∂γ` and `H = −∂F_t/∂N` (paper Eq. 3.7–3.8), by central differences of
 //!    the same force function.
+//! 6. **Exact Jacobian** ([`ContactLaw::evaluate_with_jacobian`]): the force and
+//!    `∂(Fx, Fy, Mz)/∂(ξ, η, φ, N)` of the same discrete FASTSIM in one pass, by forward-mode
+//!    differentiation of the strip recursion, the saturation included. The μ and N columns
+//!    follow from the Hertz scaling a, b ∝ N^(1/3) and Euler's theorem. It costs about 3.6
+//!    force evaluations; this is what the time-domain contact solve should use.
 //!
 //! Units are SI throughout: N, m, Pa, m/s; spin creepage in 1/m; moments in N m.
 //! Forces are those the rail exerts on the wheel.
@@ -44,6 +49,11 @@
 //! assert!(f.y_n > 0.0 && f.y_n < lin.state.mu * 21e3);
 //! // A falling friction law makes the lateral creep-force slope negative: the squeal source.
 //! assert!(lin.k[1][1] > 0.0);
+//! // The same slope exactly, with the force, in one FASTSIM pass (K = ∂F/∂γ / V0).
+//! let jac = law.evaluate_with_jacobian(&creep, 21e3)?;
+//! assert_eq!(jac.state, lin.state);
+//! let k_exact = jac.linearisation(2.75)?.k[1][1];
+//! assert!((k_exact - lin.k[1][1]).abs() < 1e-6 * lin.k[1][1]);
 //! # Ok::<(), ContactError>(())
 //! ```
 

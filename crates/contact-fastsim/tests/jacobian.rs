@@ -4,30 +4,24 @@
 //! ellipses); closed forms in full slip and in the linear (stick) limit; and the
 //! frequency-domain linearisation K, H at steady states.
 
+mod common;
+
 use contact_fastsim::*;
 
-const MU: f64 = 0.3;
+/// The constant friction, equal to the falling law's static value.
+const MU: f64 = common::FALLING.mu_static;
 
 fn frictions() -> [FrictionModel; 2] {
     [
         FrictionModel::Constant(ConstantFriction { mu: MU }),
-        FrictionModel::Falling(FallingFriction {
-            mu_static: MU,
-            lambda: 0.8,
-            kappa: 0.05,
-        }),
+        FrictionModel::Falling(common::FALLING),
     ]
 }
 
 fn geometries() -> [ContactGeometry; 2] {
     [
         // The paper's tread contact (a < b).
-        ContactGeometry::Radii(PrincipalRadii {
-            wheel_rolling_m: 0.34,
-            wheel_transverse_m: None,
-            rail_transverse_m: Some(0.3),
-            rail_rolling_m: None,
-        }),
+        common::tread_geometry(),
         // A long flange-like ellipse (a > b).
         ContactGeometry::SemiAxes {
             a_m: 8e-3,
@@ -50,6 +44,22 @@ fn law(
         ..FastsimParams::default()
     };
     ContactLaw::new(geometry, material, n, friction, params).unwrap()
+}
+
+/// Every combination of the tests: both ellipses, frictions, variants and bounds, named.
+fn every_law(n: f64) -> Vec<(ContactLaw<FrictionModel>, String)> {
+    let mut laws = Vec::new();
+    for geometry in geometries() {
+        for friction in frictions() {
+            for variant in [FastsimVariant::Kalker, FastsimVariant::Blended] {
+                for bound in [TractionBound::Parabolic, TractionBound::Elliptic] {
+                    let what = format!("{geometry:?} {friction:?} {variant:?} {bound:?}");
+                    laws.push((law(&geometry, friction, variant, bound, n), what));
+                }
+            }
+        }
+    }
+    laws
 }
 
 /// Column scales: the saturation creepages `μN/(G c² C11)`, `μN/(G c² C22)`,
@@ -143,24 +153,20 @@ fn jacobian_matches_central_differences_over_the_creep_curve() {
     ];
     let multiples = [0.02, 0.4, 1.0, 2.9, 3.1, 8.0];
     let (mut entries, mut kinked) = (0, 0);
-    for geometry in geometries() {
-        for friction in frictions() {
-            for variant in [FastsimVariant::Kalker, FastsimVariant::Blended] {
-                for bound in [TractionBound::Parabolic, TractionBound::Elliptic] {
-                    let law = law(&geometry, friction, variant, bound, n);
-                    let (cols, _) = scales(&law, n);
-                    for d in directions {
-                        for u in multiples {
-                            let x = [u * d[0] * cols[0], u * d[1] * cols[1], u * d[2] * cols[2], n];
-                            let steps: [f64; 4] =
-                                std::array::from_fn(|c| 1e-5 * x[c].abs().max(cols[c]));
-                            let what = format!("{friction:?} {variant:?} {bound:?}");
-                            let (e, k) = check_against_differences(&law, x, steps, 1e-8, &what);
-                            entries += e;
-                            kinked += k;
-                        }
-                    }
-                }
+    for (law, what) in every_law(n) {
+        let (cols, _) = scales(&law, n);
+        for d in directions {
+            for u in multiples {
+                let x = [
+                    u * d[0] * cols[0],
+                    u * d[1] * cols[1],
+                    u * d[2] * cols[2],
+                    n,
+                ];
+                let steps: [f64; 4] = std::array::from_fn(|c| 1e-5 * x[c].abs().max(cols[c]));
+                let (e, k) = check_against_differences(&law, x, steps, 1e-8, &what);
+                entries += e;
+                kinked += k;
             }
         }
     }
@@ -184,11 +190,7 @@ fn state_is_the_plain_evaluation_bit_for_bit() {
             TractionBound::Parabolic,
             n,
         );
-        let creep = Creepage {
-            x: 0.0048,
-            y: -0.054,
-            spin_per_m: 0.15,
-        };
+        let creep = common::TREAD_CREEP;
         let plain = law.evaluate(&creep, n).unwrap();
         let with = law.evaluate_with_jacobian(&creep, n).unwrap();
         assert_eq!(plain, with.state);
@@ -223,14 +225,7 @@ fn full_slip_jacobian_is_the_closed_form() {
             let f = r.state.force.to_array();
             let mag = f[0].hypot(f[1]);
             let mu = r.state.mu;
-            // ∂μ/∂γ_j = −μ_s λ e^(−κ/g) (κ/g²) ŝ_j for the falling law.
-            let dmu = match friction {
-                FrictionModel::Falling(fl) => {
-                    let d = -fl.mu_static * fl.lambda * (-fl.kappa / g).exp() * fl.kappa / (g * g);
-                    [d * s[0], d * s[1]]
-                }
-                _ => [0.0, 0.0],
-            };
+            let dmu = common::friction_slope(&friction, gamma);
             for i in 0..2 {
                 for j in 0..2 {
                     let delta = if i == j { 1.0 } else { 0.0 };
@@ -292,54 +287,44 @@ fn exact_linearisation_agrees_with_the_frequency_domain_one() {
     let (n, v0) = (2e4, 2.75);
     let states = [
         // The paper's tread state (full slip laterally, with spin).
-        [0.0048, -0.054, 0.15],
+        common::TREAD_CREEP.to_array(),
         // Partial slip.
         [4e-4, -1e-3, 0.3],
     ];
-    for geometry in geometries() {
-        for friction in frictions() {
-            for variant in [FastsimVariant::Kalker, FastsimVariant::Blended] {
-                for bound in [TractionBound::Parabolic, TractionBound::Elliptic] {
-                    let law = law(&geometry, friction, variant, bound, n);
-                    let (cols, rows) = scales(&law, n);
-                    for state in states {
-                        let creep = Creepage::from_array(state);
-                        let lin = law.linearise(&creep, n, v0).unwrap();
-                        let exact = law
-                            .evaluate_with_jacobian(&creep, n)
-                            .unwrap()
-                            .linearisation(v0)
-                            .unwrap();
-                        assert_eq!(exact.state, lin.state);
-                        let x = [state[0], state[1], state[2], n];
-                        for c in 0..4 {
-                            // The steps `linearise` takes.
-                            let h = 1e-4 * if c < 3 { x[c].abs().max(cols[c]) } else { n };
-                            let (mut up, mut down) = (x, x);
-                            up[c] += h;
-                            down[c] -= h;
-                            let (ju, jd, j) =
-                                (jacobian(&law, up), jacobian(&law, down), jacobian(&law, x));
-                            for r in 0..3 {
-                                let (fd, ex) = if c < 3 {
-                                    (lin.k[r][c], exact.k[r][c])
-                                } else {
-                                    (lin.h[r], exact.h[r])
-                                };
-                                let unit = if c < 3 { v0 } else { -1.0 };
-                                let variation = (ju[r][c] - j[r][c])
-                                    .abs()
-                                    .max((jd[r][c] - j[r][c]).abs())
-                                    / unit.abs();
-                                let base = 1e-7 * rows[r] / cols[c] / unit.abs();
-                                assert!(
-                                    (fd - ex).abs() <= base + variation,
-                                    "{friction:?} {variant:?} {bound:?} {state:?} entry \
-                                     ({r}, {c}): linearise {fd} vs exact {ex}"
-                                );
-                            }
-                        }
-                    }
+    for (law, what) in every_law(n) {
+        let (cols, rows) = scales(&law, n);
+        for state in states {
+            let creep = Creepage::from_array(state);
+            let lin = law.linearise(&creep, n, v0).unwrap();
+            let exact = law
+                .evaluate_with_jacobian(&creep, n)
+                .unwrap()
+                .linearisation(v0)
+                .unwrap();
+            assert_eq!(exact.state, lin.state);
+            let x = [state[0], state[1], state[2], n];
+            for c in 0..4 {
+                // The steps `linearise` takes.
+                let h = 1e-4 * if c < 3 { x[c].abs().max(cols[c]) } else { n };
+                let (mut up, mut down) = (x, x);
+                up[c] += h;
+                down[c] -= h;
+                let (ju, jd, j) = (jacobian(&law, up), jacobian(&law, down), jacobian(&law, x));
+                for r in 0..3 {
+                    let (fd, ex) = if c < 3 {
+                        (lin.k[r][c], exact.k[r][c])
+                    } else {
+                        (lin.h[r], exact.h[r])
+                    };
+                    let unit = if c < 3 { v0 } else { -1.0 };
+                    let variation =
+                        (ju[r][c] - j[r][c]).abs().max((jd[r][c] - j[r][c]).abs()) / unit.abs();
+                    let base = 1e-7 * rows[r] / cols[c] / unit.abs();
+                    assert!(
+                        (fd - ex).abs() <= base + variation,
+                        "{what} {state:?} entry \
+                         ({r}, {c}): linearise {fd} vs exact {ex}"
+                    );
                 }
             }
         }

@@ -6,17 +6,20 @@
 //! `∂F/∂γ = −(μ N/|γ|)(I − ŝŝᵀ) − N ŝ ∂μ/∂γᵀ` and `∂F/∂N = −μ ŝ − N ŝ ∂μ/∂N` (∂μ/∂N = 0 without
 //! spin).
 
+mod common;
+
 use contact_fastsim::*;
 
 fn law(friction: FrictionModel) -> ContactLaw<FrictionModel> {
     let material = ContactMaterial::same(&ElasticMaterial::STEEL).unwrap();
-    let geometry = ContactGeometry::Radii(PrincipalRadii {
-        wheel_rolling_m: 0.34,
-        wheel_transverse_m: None,
-        rail_transverse_m: Some(0.3),
-        rail_rolling_m: None,
-    });
-    ContactLaw::new(&geometry, material, 2e4, friction, FastsimParams::default()).unwrap()
+    ContactLaw::new(
+        &common::tread_geometry(),
+        material,
+        2e4,
+        friction,
+        FastsimParams::default(),
+    )
+    .unwrap()
 }
 
 /// Largest element difference relative to the largest element of the reference.
@@ -36,11 +39,7 @@ fn k_and_h_match_the_exact_full_slip_derivatives() {
     let s = [gamma[0] / g, gamma[1] / g];
     let laws = [
         FrictionModel::Constant(ConstantFriction { mu: 0.3 }),
-        FrictionModel::Falling(FallingFriction {
-            mu_static: 0.3,
-            lambda: 0.8,
-            kappa: 0.05,
-        }),
+        FrictionModel::Falling(common::FALLING),
     ];
     for friction in laws {
         let law = law(friction);
@@ -51,14 +50,7 @@ fn k_and_h_match_the_exact_full_slip_derivatives() {
         };
         let lin = law.linearise(&creep, n, v0).unwrap();
         let mu = lin.state.mu;
-        // ∂μ/∂γ_j = μ_s λ e^(−κ/g) (−κ/g²) (γ_j/g) for the falling law.
-        let dmu = match friction {
-            FrictionModel::Falling(f) => {
-                let d = -f.mu_static * f.lambda * (-f.kappa / g).exp() * f.kappa / (g * g);
-                [d * s[0], d * s[1]]
-            }
-            _ => [0.0, 0.0],
-        };
+        let dmu = common::friction_slope(&friction, gamma);
         let mut exact = [0.0; 4];
         for i in 0..2 {
             for j in 0..2 {
@@ -80,11 +72,7 @@ fn k_and_h_match_the_exact_full_slip_derivatives() {
 
 #[test]
 fn falling_friction_gives_negative_creep_slope_along_the_slip() {
-    let law = law(FrictionModel::Falling(FallingFriction {
-        mu_static: 0.3,
-        lambda: 0.8,
-        kappa: 0.05,
-    }));
+    let law = law(FrictionModel::Falling(common::FALLING));
     let lin = law
         .linearise(
             &Creepage {
