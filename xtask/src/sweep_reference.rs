@@ -1,6 +1,8 @@
 //! Reference results of the 18 m curve sweeps: `fixtures/curve18m/reference/{inner,outer}.json`
 //! hold what `squeal sweep` finds on the committed scenarios (occurrence per wheel mode and
 //! per one-third-octave band, cases with squeal); `verify` reruns the sweeps and compares.
+//! Both sides are the [`StudySummary`] of `summary.json`, made by the one function that
+//! `squeal sweep` uses, reduced to the fields a reference pins ([`Reference`]).
 //!
 //! Tolerance: a case whose largest Re λ lies within rounding of 1 can flip between
 //! machines (different libm, summation order in a different build); ±5 cases of 450
@@ -8,41 +10,117 @@
 //! least 20 cases. On one machine and build the numbers are identical.
 
 use anyhow::{Context, Result, bail};
-use serde_json::{Value, json};
+use serde::{Deserialize, Serialize};
 use squeal_loop::scenario::Scenario;
-use squeal_loop::{Study, band_occurrence, mode_occurrence};
+use squeal_loop::{Provenance, Study, StudySummary};
 use std::path::Path;
+use std::time::Instant;
 
 const SCENARIOS: [&str; 2] = ["inner", "outer"];
-const CASE_TOLERANCE: i64 = 5;
+const CASE_TOLERANCE: usize = 5;
 const FREQUENCY_TOLERANCE_HZ: f64 = 1.0;
+/// Cases a mode must squeal in before its mean squeal frequency is compared.
+const MIN_CASES_FOR_FREQUENCY: usize = 20;
 
-fn run(root: &Path, name: &str) -> Result<Value> {
-    let path = root.join(format!("fixtures/curve18m/{name}.json"));
-    let s = Scenario::from_path(&path).with_context(|| format!("reading {}", path.display()))?;
+/// `fixtures/curve18m/reference/NAME.json`: the fields of a sweep's [`StudySummary`] that
+/// the reference pins.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Reference {
+    /// The scenario file, relative to the workspace root.
+    scenario: String,
+    /// The command that writes the file.
+    generated_by: String,
+    /// Seed of the case draws.
+    seed: u64,
+    /// [`StudySummary::cases`].
+    cases: usize,
+    /// [`StudySummary::cases_with_squeal`].
+    cases_with_squeal: usize,
+    /// [`StudySummary::cases_failed`].
+    cases_failed: usize,
+    /// [`StudySummary::occurrence_by_mode`], by mode frequency.
+    occurrence_by_mode: Vec<Occurrence>,
+    /// [`StudySummary::occurrence`], the bands with at least one case.
+    occurrence_by_band: Vec<BandCases>,
+}
+
+/// Occurrence of one wheel mode.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Occurrence {
+    mode_hz: f64,
+    cases: usize,
+    mean_squeal_hz: f64,
+}
+
+/// Occurrence in one one-third-octave band.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BandCases {
+    centre_hz: f64,
+    cases: usize,
+}
+
+impl Reference {
+    fn new(scenario: String, s: &StudySummary) -> Self {
+        Self {
+            scenario,
+            generated_by: "cargo xtask regen-fixtures".into(),
+            seed: s.provenance.seed,
+            cases: s.cases,
+            cases_with_squeal: s.cases_with_squeal,
+            cases_failed: s.cases_failed,
+            occurrence_by_mode: s
+                .occurrence_by_mode
+                .iter()
+                .map(|m| Occurrence {
+                    mode_hz: m.mode_hz,
+                    cases: m.cases,
+                    mean_squeal_hz: m.mean_squeal_hz,
+                })
+                .collect(),
+            occurrence_by_band: s
+                .occurrence
+                .iter()
+                .filter(|b| b.cases > 0)
+                .map(|b| BandCases {
+                    centre_hz: b.centre_hz,
+                    cases: b.cases,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The reference of a fresh sweep of `fixtures/curve18m/NAME.json`.
+fn run(root: &Path, name: &str) -> Result<Reference> {
+    let rel = format!("fixtures/curve18m/{name}.json");
+    let path = root.join(&rel);
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let s = Scenario::from_json(&text, path.parent().unwrap_or(root))
+        .with_context(|| format!("reading {}", path.display()))?;
+    let start = Instant::now();
     let study = Study::new(&s)?;
     let records = study.run(s.file.cases, None, &|| {})?;
-    let hz: Vec<f64> = s.wheel.modes().iter().map(|m| m.frequency_hz).collect();
-    let f = s.file.frequency_hz;
-    let with_squeal = records
-        .iter()
-        .filter(|r| r.outcome.as_ref().is_ok_and(|a| !a.unstable.is_empty()))
-        .count();
-    let failed = records.iter().filter(|r| r.outcome.is_err()).count();
-    Ok(json!({
-        "scenario": format!("fixtures/curve18m/{name}.json"),
-        "generated_by": "cargo xtask regen-fixtures",
-        "seed": s.file.seed,
-        "cases": records.len(),
-        "cases_with_squeal": with_squeal,
-        "cases_failed": failed,
-        "occurrence_by_mode": mode_occurrence(&records, &hz).iter().map(|m| json!({
-            "mode_hz": m.mode_hz, "cases": m.cases, "mean_squeal_hz": m.mean_squeal_hz,
-        })).collect::<Vec<_>>(),
-        "occurrence_by_band": band_occurrence(&records, f.min, f.max).iter().filter(|b| b.cases > 0).map(|b| json!({
-            "centre_hz": b.centre_hz, "cases": b.cases,
-        })).collect::<Vec<_>>(),
-    }))
+    let provenance = Provenance::new(
+        StudySummary::SCHEMA,
+        &s.file.name,
+        &rel,
+        text.as_bytes(),
+        env!("CARGO_PKG_VERSION"),
+        s.file.seed,
+    );
+    let summary = StudySummary::new(
+        provenance,
+        &s,
+        &records,
+        &[],
+        0.0,
+        start.elapsed().as_secs_f64(),
+    );
+    Ok(Reference::new(rel, &summary))
 }
 
 fn reference_path(root: &Path, name: &str) -> std::path::PathBuf {
@@ -53,80 +131,125 @@ fn reference_path(root: &Path, name: &str) -> std::path::PathBuf {
 pub fn regen(root: &Path) -> Result<()> {
     std::fs::create_dir_all(root.join("fixtures/curve18m/reference"))?;
     for name in SCENARIOS {
-        let v = run(root, name)?;
+        let r = run(root, name)?;
         std::fs::write(
             reference_path(root, name),
-            serde_json::to_string_pretty(&v)? + "\n",
+            serde_json::to_string_pretty(&r)? + "\n",
         )?;
         println!(
             "wrote fixtures/curve18m/reference/{name}.json: {} of {} cases squeal",
-            v["cases_with_squeal"], v["cases"]
+            r.cases_with_squeal, r.cases
         );
     }
     Ok(())
 }
 
-fn count(v: &Value, key: &str) -> i64 {
-    v[key].as_i64().unwrap_or(-1)
+/// An entry of an occurrence list, matched across the two sides by its frequency.
+trait Entry {
+    /// The mode or band frequency that names the entry, Hz.
+    fn hz(&self) -> f64;
+    /// Cases counted in it.
+    fn cases(&self) -> usize;
+    /// Mean frequency of its crossings, Hz, if the list records it.
+    fn mean_squeal_hz(&self) -> Option<f64>;
 }
 
-/// Entries of a list keyed by a frequency, matched within 1e-6 relative.
-fn by_frequency<'a>(list: &'a Value, key: &str, f: f64) -> Option<&'a Value> {
-    list.as_array()?
-        .iter()
-        .find(|e| e[key].as_f64().is_some_and(|g| (g - f).abs() <= 1e-6 * f))
+impl Entry for Occurrence {
+    fn hz(&self) -> f64 {
+        self.mode_hz
+    }
+    fn cases(&self) -> usize {
+        self.cases
+    }
+    fn mean_squeal_hz(&self) -> Option<f64> {
+        Some(self.mean_squeal_hz)
+    }
+}
+
+impl Entry for BandCases {
+    fn hz(&self) -> f64 {
+        self.centre_hz
+    }
+    fn cases(&self) -> usize {
+        self.cases
+    }
+    fn mean_squeal_hz(&self) -> Option<f64> {
+        None
+    }
+}
+
+/// The entry of `list` at frequency `f` within 1e-6 relative.
+fn by_frequency<T: Entry>(list: &[T], f: f64) -> Option<&T> {
+    list.iter().find(|e| (e.hz() - f).abs() <= 1e-6 * f)
+}
+
+/// Compares the cases (and the mean squeal frequency, where recorded) of the entries of two
+/// lists matched by frequency, adding what differs beyond the tolerances to `problems`.
+fn compare_lists<T: Entry>(list: &str, committed: &[T], fresh: &[T], problems: &mut Vec<String>) {
+    for k in committed.iter().chain(fresh).map(T::hz) {
+        let (b, a) = (by_frequency(committed, k), by_frequency(fresh, k));
+        let n = |e: Option<&T>| e.map_or(0, T::cases);
+        if n(a).abs_diff(n(b)) > CASE_TOLERANCE {
+            problems.push(format!(
+                "{list} at {k:.1} Hz: {} cases committed, {} now",
+                n(b),
+                n(a)
+            ));
+        }
+        if let (Some(a), Some(b)) = (a, b)
+            && b.cases() >= MIN_CASES_FOR_FREQUENCY
+            && let (Some(fa), Some(fb)) = (a.mean_squeal_hz(), b.mean_squeal_hz())
+            && (fa - fb).abs() > FREQUENCY_TOLERANCE_HZ
+        {
+            problems.push(format!(
+                "{list} at {k:.1} Hz: mean squeal {fb:.2} Hz committed, {fa:.2} Hz now"
+            ));
+        }
+    }
 }
 
 /// Reruns the sweeps and compares them with the committed references.
 pub fn verify(root: &Path) -> Result<()> {
     for name in SCENARIOS {
         let path = reference_path(root, name);
-        let committed: Value = serde_json::from_str(
+        let committed: Reference = serde_json::from_str(
             &std::fs::read_to_string(&path)
                 .with_context(|| format!("reading {}", path.display()))?,
-        )?;
+        )
+        .with_context(|| format!("parsing {}", path.display()))?;
         let fresh = run(root, name)?;
         let mut problems = Vec::new();
-        for key in ["cases", "cases_with_squeal", "cases_failed"] {
-            let (a, b) = (count(&fresh, key), count(&committed, key));
-            if (a - b).abs() > if key == "cases" { 0 } else { CASE_TOLERANCE } {
+        for (key, b, a, tolerance) in [
+            ("cases", committed.cases, fresh.cases, 0),
+            (
+                "cases_with_squeal",
+                committed.cases_with_squeal,
+                fresh.cases_with_squeal,
+                CASE_TOLERANCE,
+            ),
+            (
+                "cases_failed",
+                committed.cases_failed,
+                fresh.cases_failed,
+                CASE_TOLERANCE,
+            ),
+        ] {
+            if a.abs_diff(b) > tolerance {
                 problems.push(format!("{key}: {b} committed, {a} now"));
             }
         }
-        for (list, key) in [
-            ("occurrence_by_mode", "mode_hz"),
-            ("occurrence_by_band", "centre_hz"),
-        ] {
-            let (c, f) = (&committed[list], &fresh[list]);
-            let keys: Vec<f64> = c
-                .as_array()
-                .into_iter()
-                .chain(f.as_array())
-                .flatten()
-                .filter_map(|e| e[key].as_f64())
-                .collect();
-            for k in keys {
-                let (a, b) = (by_frequency(f, key, k), by_frequency(c, key, k));
-                let cases = |e: Option<&Value>| e.map_or(0, |e| count(e, "cases"));
-                if (cases(a) - cases(b)).abs() > CASE_TOLERANCE {
-                    problems.push(format!(
-                        "{list} at {k:.1} Hz: {} cases committed, {} now",
-                        cases(b),
-                        cases(a)
-                    ));
-                }
-                if let (Some(a), Some(b)) = (a, b)
-                    && cases(Some(b)) >= 20
-                    && let (Some(fa), Some(fb)) =
-                        (a["mean_squeal_hz"].as_f64(), b["mean_squeal_hz"].as_f64())
-                    && (fa - fb).abs() > FREQUENCY_TOLERANCE_HZ
-                {
-                    problems.push(format!(
-                        "{list} at {k:.1} Hz: mean squeal {fb:.2} Hz committed, {fa:.2} Hz now"
-                    ));
-                }
-            }
-        }
+        compare_lists(
+            "occurrence_by_mode",
+            &committed.occurrence_by_mode,
+            &fresh.occurrence_by_mode,
+            &mut problems,
+        );
+        compare_lists(
+            "occurrence_by_band",
+            &committed.occurrence_by_band,
+            &fresh.occurrence_by_band,
+            &mut problems,
+        );
         if !problems.is_empty() {
             bail!(
                 "fixtures/curve18m/reference/{name}.json differs from a fresh sweep:\n  {}",
@@ -135,7 +258,7 @@ pub fn verify(root: &Path) -> Result<()> {
         }
         println!(
             "fixtures/curve18m/reference/{name}.json: verified ({} of {} cases squeal)",
-            fresh["cases_with_squeal"], fresh["cases"]
+            fresh.cases_with_squeal, fresh.cases
         );
     }
     Ok(())

@@ -3,6 +3,7 @@
 use crate::input;
 use anyhow::Context;
 use anyhow::Result;
+use squeal_loop::Provenance;
 use squeal_loop::scenario::{ModalModelSpec, Scenario, ScenarioFile};
 use std::path::{Path, PathBuf};
 
@@ -52,21 +53,27 @@ pub struct Source {
 }
 
 impl Source {
-    /// A result record: `schema`, then what every result file records (scenario name, file
-    /// and SHA-256, program version, seed), then the fields of `body` (a JSON object).
-    pub fn record(&self, schema: &str, body: serde_json::Value) -> serde_json::Value {
-        let mut out = serde_json::json!({
-            "schema": schema,
-            "scenario": self.scenario.file.name,
-            "scenario_file": self.origin,
-            "scenario_sha256": crate::provenance::sha256_hex(self.text.as_bytes()),
-            "version": crate::provenance::VERSION,
-            "seed": self.scenario.file.seed,
-        });
+    /// What every result file of format `schema` records first: scenario name, file and
+    /// SHA-256, program version, seed.
+    pub fn provenance(&self, schema: &str) -> Provenance {
+        Provenance::new(
+            schema,
+            &self.scenario.file.name,
+            &self.origin,
+            self.text.as_bytes(),
+            crate::provenance::VERSION,
+            self.scenario.file.seed,
+        )
+    }
+
+    /// A result record of an untyped format: the [`Self::provenance`] fields, then those
+    /// of `body` (a JSON object).
+    pub fn record(&self, schema: &str, body: serde_json::Value) -> Result<serde_json::Value> {
+        let mut out = serde_json::to_value(self.provenance(schema))?;
         if let (Some(map), serde_json::Value::Object(extra)) = (out.as_object_mut(), body) {
             map.extend(extra);
         }
-        out
+        Ok(out)
     }
 }
 

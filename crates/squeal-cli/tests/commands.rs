@@ -1,65 +1,10 @@
 //! `squeal sweep`, `mobility`, `validate`, `schema` and `damping` end to end on a small
 //! scenario: the file contract of docs/design.md, provenance, and one-line errors.
 
+mod common;
+
+use common::{ok, scenario, squeal, temp, write_scenario};
 use serde_json::{Value, json};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn squeal(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_squeal"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("squeal-cli-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn scenario() -> Value {
-    let contact = |name: &str, pos: [f64; 3], angle: f64, n: Value, creep: [f64; 3], kappa: f64| {
-        json!({
-            "name": name, "position_mm": pos, "angle_deg": angle, "normal_force_kn": n,
-            "creepage": { "x": creep[0], "y": creep[1], "spin_per_m": creep[2] },
-            "geometry": { "wheel_rolling_radius_m": 0.34, "wheel_transverse_radius_m": null, "rail_transverse_radius_m": 0.3 },
-            "friction": { "law": "falling", "mu_static": 0.3, "lambda": 0.8, "kappa": kappa }
-        })
-    };
-    json!({
-        "schema": "squeal-scenario/1", "name": "cli test", "seed": 3, "cases": 6,
-        "frequency_hz": { "min": 100, "max": 5000 },
-        "speed_m_s": { "U": [1.9, 3.6] },
-        "material": { "young_pa": 2.1e11, "poisson": 0.28 },
-        "wheel": { "modal_model": {
-            "schema": "squeal-wheel-modal/1", "name": "two modes", "source": "test",
-            "modes": [
-                { "frequency_hz": 1420.0, "damping_ratio": 1e-3, "family": "axial", "nodal_diameters": 0, "member": null, "shape": [0.0, 0.15, 0.05, 0.5, 0.0, 0.0] },
-                { "frequency_hz": 2480.0, "damping_ratio": 1e-3, "family": "radial", "nodal_diameters": 0, "member": null, "shape": [0.0, 0.05, 0.15, 0.2, 0.0, 0.0] }
-            ] } },
-        "track": { "model": "rigid" },
-        "contacts": [
-            contact("tread", [0.0, -4.0, -0.22], 2.9, json!({ "U": [17, 25] }), [0.0048, -0.054, 0.15], 0.05),
-            contact("flange back", [50.1, 40.2, 10.4], -68.0, json!({ "U": [0, 6.5] }), [-0.026, -0.13, 2.8], 0.145)
-        ]
-    })
-}
-
-fn write_scenario(dir: &Path, v: &Value) -> String {
-    let p = dir.join("scenario.json");
-    std::fs::write(&p, v.to_string()).unwrap();
-    p.display().to_string()
-}
-
-fn ok(out: &Output) {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
 
 #[test]
 fn sweep_writes_the_contract_files_with_provenance() {

@@ -47,13 +47,16 @@ mod case_model;
 mod closed_loop;
 mod crossings;
 mod damping_design;
+mod damping_report;
 mod eig_small;
 mod error;
 mod frequency_grid;
 mod occurrence;
 mod open_loop;
+mod provenance;
 pub mod scenario;
 mod study;
+mod study_summary;
 
 pub use analysis::{AnalysisParams, CaseAnalysis, ModeParticipation, UnstableFrequency, analyse};
 pub use case_model::{
@@ -64,6 +67,7 @@ pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
 pub use damping_design::{
     DampingOutcome, SearchParams, apply_multipliers, occurrence_per_mode, search_multipliers,
 };
+pub use damping_report::{DampingReport, DampingSearch, ModeFraction, UnreachableMode};
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
 pub use frequency_grid::frequency_grid;
@@ -74,4 +78,9 @@ pub use occurrence::{
 pub use open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
 };
+pub use provenance::{Provenance, nullable, sha256_hex};
 pub use study::{CaseRecord, Study};
+pub use study_summary::{
+    AnalysisSettings, FailedCase, ModeOccurrenceEntry, StudySummary, ToneSummary, UnstableEntry,
+    UnstablePole,
+};

@@ -6,9 +6,11 @@
 //! mid-band frequencies 10^(k/10) Hz, edges at 10^(±1/20) of the mid-band).
 
 use crate::study::CaseRecord;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// Occurrence in one one-third-octave band.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct BandOccurrence {
     /// Exact mid-band frequency, Hz.
     pub centre_hz: f64,
@@ -16,7 +18,7 @@ pub struct BandOccurrence {
     pub band_hz: [f64; 2],
     /// Cases with a possible squeal frequency in the band.
     pub cases: usize,
-    /// `cases` over the number of cases analysed.
+    /// `cases` over the number of cases analysed, dimensionless.
     pub fraction: f64,
 }
 
@@ -29,7 +31,7 @@ pub struct ModeOccurrence {
     pub mode_hz: f64,
     /// Cases in which the mode dominates at least one crossing.
     pub cases: usize,
-    /// `cases` over the number of cases analysed.
+    /// `cases` over the number of cases analysed, dimensionless.
     pub fraction: f64,
     /// Mean frequency of its crossings, Hz (shows the shift above the natural frequency).
     pub mean_squeal_hz: f64,
@@ -38,13 +40,13 @@ pub struct ModeOccurrence {
 }
 
 /// Occurrence of squeal near a given tone (e.g. a measured one).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ToneOccurrence {
     /// The tone, Hz.
     pub tone_hz: f64,
     /// Cases with a possible squeal frequency within the relative tolerance of the tone.
     pub cases: usize,
-    /// `cases` over the number of cases analysed.
+    /// `cases` over the number of cases analysed, dimensionless.
     pub fraction: f64,
 }
 

@@ -23,8 +23,19 @@
 
 use contact_fastsim::{ContactError, Creepage, FrictionModel, Linearisation};
 
-/// Which contact law the simulation uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// Which contact law the simulation uses (`contact_law` of the result files).
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum ContactModel {
     /// Hertz and FASTSIM with the friction law on the instantaneous state (default).
     #[default]

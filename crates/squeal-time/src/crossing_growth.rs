@@ -25,7 +25,8 @@
 //! so windows of different lengths compare.
 
 use crate::simulation::Simulation;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use squeal_loop::UnstableFrequency;
 
 /// Knobs of the growth test.
@@ -52,7 +53,7 @@ impl Default for GrowthParams {
 }
 
 /// What became of one predicted squeal frequency.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct CrossingGrowth {
     /// The crossing's frequency, Hz.
     pub frequency_hz: f64,
@@ -67,12 +68,16 @@ pub struct CrossingGrowth {
     /// Final band level relative to the total final vibration, dB.
     pub relative_db: f64,
     /// The wheel mode behind the crossing (index in the wheel model), if named.
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub mode_index: Option<usize>,
     /// Its natural frequency, Hz.
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub mode_hz: Option<f64>,
     /// Change of its modal velocity level (both members of a pair), dB.
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub mode_growth_db: Option<f64>,
     /// Its final modal velocity level relative to the strongest mode's, dB.
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub mode_relative_db: Option<f64>,
     /// Whether it grew by more than the threshold.
     pub grew: bool,

@@ -10,10 +10,11 @@
 //! samples (error O(Δt²) of the integrand's curvature).
 
 use crate::simulation::Simulation;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 
 /// Energies over `[start_s, end_s]`, J.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct EnergyBalance {
     /// Start, s.
     pub start_s: f64,

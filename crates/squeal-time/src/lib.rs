@@ -75,6 +75,7 @@
 //! ```
 
 mod a_weighting;
+mod case_summary;
 mod contact;
 mod crossing_growth;
 mod dense;
@@ -92,6 +93,9 @@ mod time_domain;
 mod vector_fitting;
 
 pub use a_weighting::a_weighting_db;
+pub use case_summary::{
+    CaseFiles, CaseLabel, CaseRow, CaseSummary, DrawnValue, Nominal, SimulateSummary, WinningTone,
+};
 pub use contact::{ContactForce, ContactModel};
 pub use crossing_growth::{CrossingGrowth, GrowthParams};
 pub use energy::EnergyBalance;

@@ -51,7 +51,8 @@ use crate::a_weighting::a_weighting_db;
 use crate::error::{Result, check_range, invalid};
 use crate::simulation::Simulation;
 use crate::spectrum::Spectrum;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use wheel_modal::Mode;
 
@@ -111,7 +112,7 @@ pub struct SoundLine {
 }
 
 /// A mode's share of the sound power.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ModeSound {
     /// Index of the mode in the wheel model.
     pub index: usize,

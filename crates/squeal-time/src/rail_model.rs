@@ -38,7 +38,8 @@
 use crate::error::{Result, TimeError, check_range, invalid};
 use crate::vector_fitting::{RationalFit, enforce_passivity, fit};
 use num_complex::Complex64 as C;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use squeal_frames::POINT_DOF_NAMES;
 use std::f64::consts::PI;
 use track_mobility::{MobilityParams, Track, rail_mobility};
@@ -77,7 +78,7 @@ impl Default for RailFitParams {
 }
 
 /// How the rail model was made and how good it is.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct RailFitReport {
     /// Fitted band, Hz.
     pub band_hz: [f64; 2],

@@ -10,7 +10,8 @@ use crate::radiation::{ModeSound, RadiationParams};
 use crate::rail_model::RailFitReport;
 use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::spectrum::Tone;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use squeal_loop::UnstableFrequency;
 
 /// Knobs of a case report.
@@ -38,7 +39,7 @@ impl Default for ReportParams {
 }
 
 /// Sound levels of a case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SoundSummary {
     /// Sound power level, dB re 1 pW.
     pub power_level_db: f64,
@@ -55,7 +56,7 @@ pub struct SoundSummary {
 }
 
 /// The record of one simulated case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct CaseReport {
     /// Time step, s.
     pub time_step_s: f64,
@@ -68,8 +69,10 @@ pub struct CaseReport {
     /// Implicit solve statistics.
     pub solver: SolverStats,
     /// The rail model (absent for a rigid rail).
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub rail: Option<RailFitReport>,
     /// The dominant tone (absent without vibration).
+    #[serde(deserialize_with = "squeal_loop::nullable")]
     pub dominant_tone: Option<Tone>,
     /// The frequency-domain crossings and their growth.
     pub crossings: Vec<CrossingGrowth>,

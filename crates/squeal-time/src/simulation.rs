@@ -3,7 +3,8 @@
 //! writers for them.
 
 use crate::rail_model::RailFitReport;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use std::io::Write;
 use wheel_modal::Mode;
 
@@ -44,7 +45,7 @@ pub struct Sample {
 }
 
 /// Steady state of one contact.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SteadyContact {
     /// Scenario index.
     pub index: usize,
@@ -74,7 +75,7 @@ pub struct ModalWindow {
 }
 
 /// How the implicit contact solve went.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 pub struct SolverStats {
     /// Time steps taken.
     pub steps: usize,

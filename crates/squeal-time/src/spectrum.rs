@@ -16,7 +16,8 @@
 use crate::fft::{fft_in_place, next_power_of_two};
 use crate::simulation::Simulation;
 use num_complex::Complex64 as C;
-use serde::Serialize;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Reference velocity of velocity levels, m/s (ISO 1683:2015).
@@ -146,7 +147,7 @@ fn level(ms: f64) -> f64 {
 }
 
 /// The dominant tone of the analysis window.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Tone {
     /// Frequency, Hz.
     pub frequency_hz: f64,

@@ -41,7 +41,7 @@ pub const MAX_FREQUENCY_HZ: f64 = 1e8;
 pub const MAX_SHAPE: f64 = 1e6;
 
 /// Mode family, as a railway-noise engineer labels wheel modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Family {
     /// Axial (out-of-plane) modes, the usual squeal modes.
@@ -56,9 +56,22 @@ pub enum Family {
     Other,
 }
 
+impl Family {
+    /// The label as written in files (`axial`, `radial`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Family::Axial => "axial",
+            Family::Radial => "radial",
+            Family::Circumferential => "circumferential",
+            Family::Torsional => "torsional",
+            Family::Other => "other",
+        }
+    }
+}
+
 /// Member of a degenerate pair of an axisymmetric wheel (n >= 1): which of the two
 /// orthogonal shapes, `cos n theta` or `sin n theta` in the radial displacement.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Member {
     /// `u_r = U_r cos n theta`.
@@ -371,4 +384,22 @@ fn check_pairs(modes: &[Mode]) -> Result<(), WheelModalError> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Family;
+
+    #[test]
+    fn family_names_are_the_file_labels() {
+        for f in [
+            Family::Axial,
+            Family::Radial,
+            Family::Circumferential,
+            Family::Torsional,
+            Family::Other,
+        ] {
+            assert_eq!(serde_json::to_value(f).ok(), Some(f.name().into()));
+        }
+    }
 }

@@ -4,10 +4,10 @@
 
 use crate::{progress, scenario_source};
 use anyhow::{Context, Result, bail};
-use serde_json::json;
 use squeal_loop::scenario::DampingMultiplier;
 use squeal_loop::{
-    DampingOutcome, ModeOccurrence, SearchParams, apply_multipliers, search_multipliers,
+    DampingOutcome, DampingReport, DampingSearch, ModeOccurrence, SearchParams, apply_multipliers,
+    search_multipliers,
 };
 
 /// Arguments of `squeal damping`.
@@ -83,18 +83,16 @@ pub fn run(args: &Args) -> Result<()> {
     };
     bar.finish_and_clear();
     print!("{}", table(&outcome, args.target));
-    let report = source.record(
-        "squeal-damping/1",
-        json!({
-        "cases": cases,
-        "mode": if args.search { "search" } else { "given" },
-        "target": args.target,
-        "multipliers": outcome.multipliers.iter().map(|d| json!({ "mode_hz": d.mode_hz, "factor": d.factor })).collect::<Vec<_>>(),
-        "before": occurrence_json(&outcome.before),
-        "after": occurrence_json(&outcome.after),
-        "unreachable": outcome.unreachable.iter().map(|(f, o)| json!({ "mode_hz": f, "fraction": o })).collect::<Vec<_>>(),
-        "monte_carlo_runs": outcome.runs,
-        }),
+    let report = DampingReport::new(
+        source.provenance(DampingReport::SCHEMA),
+        cases,
+        if args.search {
+            DampingSearch::Search
+        } else {
+            DampingSearch::Given
+        },
+        args.target,
+        &outcome,
     );
     let path = args.input.out.join("damping.json");
     std::fs::write(&path, serde_json::to_string_pretty(&report)? + "\n")
@@ -105,12 +103,6 @@ pub fn run(args: &Args) -> Result<()> {
         path.display()
     );
     Ok(())
-}
-
-fn occurrence_json(occ: &[ModeOccurrence]) -> Vec<serde_json::Value> {
-    occ.iter()
-        .map(|m| json!({ "mode_index": m.mode_index, "mode_hz": m.mode_hz, "cases": m.cases, "fraction": m.fraction, "mean_squeal_hz": m.mean_squeal_hz }))
-        .collect()
 }
 
 fn table(o: &DampingOutcome, target: f64) -> String {

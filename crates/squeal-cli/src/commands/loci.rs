@@ -84,7 +84,7 @@ pub fn run(args: &Args) -> Result<()> {
         "points": samples.len(),
         "crossings": crossings,
         }),
-    );
+    )?;
     std::fs::write(
         args.input.out.join("loci.json"),
         serde_json::to_string_pretty(&meta)? + "\n",

@@ -110,7 +110,7 @@ pub fn run(args: &Args) -> Result<()> {
         "dofs": names,
         "frequencies": grid.len(),
         }),
-    );
+    )?;
     std::fs::write(
         args.input.out.join("mobility.json"),
         serde_json::to_string_pretty(&meta)? + "\n",

@@ -1,12 +1,18 @@
-//! `squeal schema`: the JSON Schema of the scenario format (or of `squeal creep`'s input).
+//! `squeal schema [FORMAT]`: the JSON Schema of the scenario format, of `squeal creep`'s
+//! input, or of a result file.
 
 use anyhow::Result;
 use squeal_loop::scenario::{CreepInput, ScenarioFile};
+use squeal_loop::{DampingReport, StudySummary};
+use squeal_time::{CaseSummary, SimulateSummary};
 
 /// Arguments of `squeal schema`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Which format: `scenario` (default) or `creep`.
+    /// Which format: `scenario` (default), `creep` (input of `squeal creep`), `summary`
+    /// (summary.json of `squeal sweep`), `damping` (damping.json of `squeal damping`),
+    /// `simulate` (summary.json of `squeal simulate`) or `case-summary` (its
+    /// case-N/summary.json).
     #[arg(default_value = "scenario")]
     format: Which,
 }
@@ -15,6 +21,10 @@ pub struct Args {
 enum Which {
     Scenario,
     Creep,
+    Summary,
+    Damping,
+    Simulate,
+    CaseSummary,
 }
 
 /// Prints the schema.
@@ -22,6 +32,10 @@ pub fn run(args: &Args) -> Result<()> {
     let schema = match args.format {
         Which::Scenario => schemars::schema_for!(ScenarioFile),
         Which::Creep => schemars::schema_for!(CreepInput),
+        Which::Summary => schemars::schema_for!(StudySummary),
+        Which::Damping => schemars::schema_for!(DampingReport),
+        Which::Simulate => schemars::schema_for!(SimulateSummary),
+        Which::CaseSummary => schemars::schema_for!(CaseSummary),
     };
     println!("{}", serde_json::to_string_pretty(&schema)?);
     Ok(())

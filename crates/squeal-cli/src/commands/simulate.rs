@@ -12,11 +12,11 @@
 
 use crate::{plots, progress, scenario_source};
 use anyhow::{Context, Result, bail};
-use serde_json::{Value, json};
-use squeal_loop::{Study, analyse};
+use squeal_loop::{Study, StudySummary, analyse};
 use squeal_time::{
-    CaseReport, ContactModel, RadiationParams, ReportParams, Simulation, SimulationParams,
-    SpectrogramParams, TimeDomain, write_spectra_csv,
+    CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
+    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain,
+    write_spectra_csv,
 };
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -70,41 +70,45 @@ pub struct Args {
     no_figures: bool,
 }
 
+/// The `squeal sweep` summary of `--from-sweep`, if given.
+fn sweep_summary(args: &Args) -> Result<Option<StudySummary>> {
+    let Some(dir) = &args.from_sweep else {
+        return Ok(None);
+    };
+    let path = dir.join("summary.json");
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let summary =
+        StudySummary::from_json(&text).with_context(|| format!("reading {}", path.display()))?;
+    Ok(Some(summary))
+}
+
 /// Which cases to run: `None` is the nominal case.
-fn selected_cases(args: &Args, source: &scenario_source::Source) -> Result<Vec<Option<usize>>> {
+fn selected_cases(
+    args: &Args,
+    source: &scenario_source::Source,
+    sweep: Option<&StudySummary>,
+) -> Result<Vec<Option<usize>>> {
     if let Some(c) = args.case {
         return Ok(vec![Some(c)]);
     }
     if !args.cases.is_empty() {
         return Ok(args.cases.iter().map(|&c| Some(c)).collect());
     }
-    let Some(dir) = &args.from_sweep else {
+    let Some(summary) = sweep else {
         return Ok(vec![None]);
     };
-    let path = dir.join("summary.json");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let summary: Value =
-        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
-    let hash = crate::provenance::sha256_hex(source.text.as_bytes());
-    if summary["scenario_sha256"].as_str() != Some(hash.as_str()) {
+    let path = sweep_path(args);
+    let hash = source.provenance(StudySummary::SCHEMA).scenario_sha256;
+    if summary.provenance.scenario_sha256 != hash {
         bail!(
             "--from-sweep: {} was made from another scenario (scenario_sha256 {} here, {} there)",
             path.display(),
             hash,
-            summary["scenario_sha256"].as_str().unwrap_or("none")
+            summary.provenance.scenario_sha256
         );
     }
-    let mut cases: Vec<usize> = summary["unstable"]
-        .as_array()
-        .map(|u| {
-            u.iter()
-                .filter_map(|x| x["case"].as_u64().map(|c| c as usize))
-                .collect()
-        })
-        .unwrap_or_default();
-    cases.sort_unstable();
-    cases.dedup();
+    let mut cases = summary.squealing_cases();
     cases.truncate(args.max_cases);
     if cases.is_empty() {
         bail!(
@@ -115,24 +119,23 @@ fn selected_cases(args: &Args, source: &scenario_source::Source) -> Result<Vec<O
     Ok(cases.into_iter().map(Some).collect())
 }
 
+fn sweep_path(args: &Args) -> PathBuf {
+    args.from_sweep
+        .as_deref()
+        .map_or_else(PathBuf::new, |d| d.join("summary.json"))
+}
+
 /// The seed: `--seed`, or the sweep's with --from-sweep (the two must agree if both given).
-fn seed(args: &Args) -> Result<Option<u64>> {
-    let Some(dir) = &args.from_sweep else {
+fn seed(args: &Args, sweep: Option<&StudySummary>) -> Result<Option<u64>> {
+    let Some(summary) = sweep else {
         return Ok(args.seed);
     };
-    let path = dir.join("summary.json");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let summary: Value =
-        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
-    let sweep_seed = summary["seed"]
-        .as_u64()
-        .with_context(|| format!("{}: no seed", path.display()))?;
+    let sweep_seed = summary.provenance.seed;
     match args.seed {
         Some(s) if s != sweep_seed => {
             bail!(
                 "--seed {s} disagrees with the sweep's seed {sweep_seed} ({})",
-                path.display()
+                sweep_path(args).display()
             )
         }
         _ => Ok(Some(sweep_seed)),
@@ -141,9 +144,10 @@ fn seed(args: &Args) -> Result<Option<u64>> {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(seed(args)?, None)?;
+    let sweep = sweep_summary(args)?;
+    let source = args.input.open(seed(args, sweep.as_ref())?, None)?;
     let scenario = &source.scenario;
-    let cases = selected_cases(args, &source)?;
+    let cases = selected_cases(args, &source, sweep.as_ref())?;
     let f = scenario.file.frequency_hz;
     let study = Study::new(scenario)?;
     let params = SimulationParams {
@@ -187,40 +191,34 @@ pub fn run(args: &Args) -> Result<()> {
         let report = sim.report(&analysis.unstable, &report_params)?;
         let dir = args.input.out.join(&label);
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-        write_case(
-            &dir,
-            &source,
-            *case,
+        write_case(&dir, &sim, &report_params)?;
+        let summary = CaseSummary::new(
+            source.provenance(CaseSummary::SCHEMA),
+            CaseLabel::from(*case),
             &drawn,
-            &sim,
-            &report,
-            &td,
-            &report_params,
+            td.params(),
+            report,
+        );
+        write(
+            &dir.join("summary.json"),
+            &(serde_json::to_string_pretty(&summary)? + "\n"),
         )?;
         if !args.no_figures {
             plots::simulation(&dir, &label, &sim)?;
         }
-        rows.push((*case, report));
+        rows.push((summary.case, summary.report));
     }
     bar.finish_and_clear();
-    let summary = source.record(
-        "squeal-simulate/1",
-        json!({
-            "contact_law": if args.linear { "linearised" } else { "nonlinear" },
-            "duration_s": args.duration,
-            "time_step_s": td.time_step_s(),
-            "rail": td.rail().map(|r| r.report()),
-            "cases": rows.iter().map(|(c, r)| case_row(*c, r)).collect::<Vec<_>>(),
-            "tones": tones(&rows),
-        }),
-    );
+    let summary = SimulateSummary::new(source.provenance(SimulateSummary::SCHEMA), &td, &rows);
     write(
         &args.input.out.join("summary.json"),
         &(serde_json::to_string_pretty(&summary)? + "\n"),
     )?;
     write(&args.input.out.join("cases.csv"), &cases_csv(&rows))?;
     for (c, r) in &rows {
-        let label = c.map_or("nominal".to_owned(), |c| format!("case {c}"));
+        let label = c
+            .index()
+            .map_or("nominal".to_owned(), |c| format!("case {c}"));
         match &r.dominant_tone {
             Some(t) => eprintln!(
                 "{label}: {:.0} Hz{}, {:.3} m/s axial, {:.3} m/s radial, {:.1} dB(A) at {} m; {} of {} predicted frequencies grew",
@@ -255,18 +253,8 @@ fn create(path: &Path) -> Result<std::io::BufWriter<std::fs::File>> {
     Ok(std::io::BufWriter::new(f))
 }
 
-/// The files of one case.
-#[allow(clippy::too_many_arguments)]
-fn write_case(
-    dir: &Path,
-    source: &scenario_source::Source,
-    case: Option<usize>,
-    drawn: &[(String, f64)],
-    sim: &Simulation,
-    report: &CaseReport,
-    td: &TimeDomain,
-    report_params: &ReportParams,
-) -> Result<()> {
+/// The CSV files of one case.
+fn write_case(dir: &Path, sim: &Simulation, report_params: &ReportParams) -> Result<()> {
     let f_max = report_params.band_hz[1];
     let mut w = create(&dir.join("time_history.csv"))?;
     sim.write_time_history_csv(&mut w)?;
@@ -287,70 +275,10 @@ fn write_case(
     let mut w = create(&dir.join("sound.csv"))?;
     sound.write_csv(&mut w, 1.25 * f_max)?;
     w.flush()?;
-    let body = json!({
-        "case": case.map_or(json!("nominal"), |c| json!(c)),
-        "drawn": drawn.iter().map(|(p, v)| json!({ "path": p, "value": v })).collect::<Vec<_>>(),
-        "contact_law": match td.params().contact { ContactModel::Linearised => "linearised", _ => "nonlinear" },
-        "perturbation_m_s": td.params().perturbation_m_s,
-        "files": {
-            "time_history": "time_history.csv",
-            "spectrum": "spectrum.csv (analysis window; mean square per line, levels dB re 1e-9 m/s)",
-            "spectrogram": "spectrogram.csv (point-0 axial uy and radial uz, dB re 1e-9 m/s)",
-            "sound": "sound.csv (analysis window)",
-        },
-        "report": report,
-    });
-    write(
-        &dir.join("summary.json"),
-        &(serde_json::to_string_pretty(&source.record("squeal-simulate-case/1", body))? + "\n"),
-    )
+    Ok(())
 }
 
-/// One case in the overall summary.
-fn case_row(case: Option<usize>, r: &CaseReport) -> Value {
-    json!({
-        "case": case.map_or(json!("nominal"), |c| json!(c)),
-        "dominant_hz": r.dominant_tone.map(|t| t.frequency_hz),
-        "axial_rms_m_s": r.dominant_tone.map(|t| t.axial_rms_m_s),
-        "radial_rms_m_s": r.dominant_tone.map(|t| t.radial_rms_m_s),
-        "limit_cycle": r.dominant_tone.map(|t| t.limit_cycle),
-        "growth_rate_per_s": r.dominant_tone.map(|t| t.growth_rate_per_s),
-        "spl_db": r.sound.spl_db,
-        "spl_dba": r.sound.spl_dba,
-        "sound_power_level_db": r.sound.power_level_db,
-        "crossings": r.crossings,
-        "energy_relative_residual": r.energy_relative_residual,
-    })
-}
-
-/// The winning tones grouped over the cases (within 3 % of each other): how often each wins
-/// and its mean A-weighted level.
-fn tones(rows: &[(Option<usize>, CaseReport)]) -> Vec<Value> {
-    let mut groups: Vec<(f64, Vec<f64>)> = Vec::new();
-    for (_, r) in rows {
-        let Some(t) = r.dominant_tone else { continue };
-        match groups
-            .iter_mut()
-            .find(|(f, _)| (t.frequency_hz / *f - 1.0).abs() < 0.03)
-        {
-            Some((_, levels)) => levels.push(r.sound.spl_dba),
-            None => groups.push((t.frequency_hz, vec![r.sound.spl_dba])),
-        }
-    }
-    groups.sort_by_key(|g| std::cmp::Reverse(g.1.len()));
-    groups
-        .iter()
-        .map(|(f, levels)| {
-            // Energy mean of the levels.
-            let mean = 10.0
-                * (levels.iter().map(|l| 10f64.powf(l / 10.0)).sum::<f64>() / levels.len() as f64)
-                    .log10();
-            json!({ "frequency_hz": f, "cases_won": levels.len(), "mean_spl_dba": mean })
-        })
-        .collect()
-}
-
-fn cases_csv(rows: &[(Option<usize>, CaseReport)]) -> String {
+fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
     let mut s = String::from(
         "case,dominant_hz,axial_rms_m_s,radial_rms_m_s,limit_cycle,spl_db,spl_dba,predicted,grew,grew_hz\n",
     );
@@ -365,7 +293,7 @@ fn cases_csv(rows: &[(Option<usize>, CaseReport)]) -> String {
         let _ = writeln!(
             s,
             "{},{},{},{},{},{:.2},{:.2},{},{},{}",
-            c.map_or("nominal".to_owned(), |c| c.to_string()),
+            c.index().map_or("nominal".to_owned(), |c| c.to_string()),
             t.map_or(String::new(), |t| format!("{:.2}", t.frequency_hz)),
             t.map_or(String::new(), |t| format!("{:e}", t.axial_rms_m_s)),
             t.map_or(String::new(), |t| format!("{:e}", t.radial_rms_m_s)),

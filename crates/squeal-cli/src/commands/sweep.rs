@@ -2,8 +2,7 @@
 
 use crate::{plots, progress, scenario_source};
 use anyhow::{Context, Result};
-use serde_json::{Value, json};
-use squeal_loop::{CaseRecord, Study, band_occurrence, mode_occurrence, tone_occurrence};
+use squeal_loop::{CaseRecord, Study, StudySummary};
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -38,20 +37,20 @@ pub fn run(args: &Args) -> Result<()> {
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
-    let mut summary = summary(&source, &records, elapsed);
-    if !args.tones.is_empty() {
-        if !(args.tone_tolerance > 0.0 && args.tone_tolerance < 1.0) {
-            anyhow::bail!(
-                "--tone-tolerance: {} is outside the allowed range (0, 1)",
-                args.tone_tolerance
-            );
-        }
-        let tones = tone_occurrence(&records, &args.tones, args.tone_tolerance);
-        summary["tones"] = json!({
-            "relative_tolerance": args.tone_tolerance,
-            "occurrence": tones.iter().map(|t| json!({ "tone_hz": t.tone_hz, "cases": t.cases, "fraction": t.fraction })).collect::<Vec<_>>(),
-        });
+    if !args.tones.is_empty() && !(args.tone_tolerance > 0.0 && args.tone_tolerance < 1.0) {
+        anyhow::bail!(
+            "--tone-tolerance: {} is outside the allowed range (0, 1)",
+            args.tone_tolerance
+        );
     }
+    let summary = StudySummary::new(
+        source.provenance(StudySummary::SCHEMA),
+        scenario,
+        &records,
+        &args.tones,
+        args.tone_tolerance,
+        elapsed,
+    );
     write(
         &args.input.out.join("summary.json"),
         &(serde_json::to_string_pretty(&summary)? + "\n"),
@@ -75,13 +74,13 @@ pub fn run(args: &Args) -> Result<()> {
             &args.tones,
         )?;
     }
-    let with_squeal = summary["cases_with_squeal"].as_u64().unwrap_or(0);
+    let with_squeal = summary.cases_with_squeal;
     print!("{}", mode_table(&summary));
     eprintln!(
         "{}: {cases} cases, {with_squeal} with possible squeal ({:.0} %), {} unstable frequencies, {:.2} s; results in {}",
         scenario.file.name,
         100.0 * with_squeal as f64 / cases as f64,
-        summary["unstable"].as_array().map_or(0, Vec::len),
+        summary.unstable.len(),
         elapsed,
         args.input.out.display()
     );
@@ -93,162 +92,38 @@ fn write(path: &std::path::Path, text: &str) -> Result<()> {
 }
 
 /// Occurrence per wheel mode (and near given tones), for people.
-fn mode_table(summary: &Value) -> String {
-    let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+fn mode_table(summary: &StudySummary) -> String {
     let mut t = format!(
         "{:>9}  {:<16} {:>3}  {:>7}  {:>9}  {:>9}  {:>9}  {:>9}\n",
         "mode Hz", "family", "n", "cases %", "mean Hz", "min Hz", "median Hz", "max Hz"
     );
-    for m in summary["occurrence_by_mode"]
-        .as_array()
-        .into_iter()
-        .flatten()
-    {
-        let r = &m["squeal_hz_range"];
+    for m in &summary.occurrence_by_mode {
+        let r = &m.squeal_hz_range;
         let _ = writeln!(
             t,
             "{:>9.1}  {:<16} {:>3}  {:>7.1}  {:>9.1}  {:>9.1}  {:>9.1}  {:>9.1}",
-            num(&m["mode_hz"]),
-            m["family"].as_str().unwrap_or("?"),
-            m["nodal_diameters"].as_u64().unwrap_or(0),
-            100.0 * num(&m["fraction"]),
-            num(&m["mean_squeal_hz"]),
-            num(&r[0]),
-            num(&r[1]),
-            num(&r[2]),
+            m.mode_hz,
+            m.family.name(),
+            m.nodal_diameters,
+            100.0 * m.fraction,
+            m.mean_squeal_hz,
+            r[0],
+            r[1],
+            r[2],
         );
     }
-    if let Some(tones) = summary["tones"]["occurrence"].as_array() {
-        let tol = 100.0 * num(&summary["tones"]["relative_tolerance"]);
+    if let Some(tones) = &summary.tones {
+        let tol = 100.0 * tones.relative_tolerance;
         let _ = writeln!(
             t,
             "\n{:>9}  {:>7}   (cases squealing within {tol} % of the tone)",
             "tone Hz", "cases %"
         );
-        for tone in tones {
-            let _ = writeln!(
-                t,
-                "{:>9.1}  {:>7.1}",
-                num(&tone["tone_hz"]),
-                100.0 * num(&tone["fraction"])
-            );
+        for tone in &tones.occurrence {
+            let _ = writeln!(t, "{:>9.1}  {:>7.1}", tone.tone_hz, 100.0 * tone.fraction);
         }
     }
     t
-}
-
-fn summary(source: &scenario_source::Source, records: &[CaseRecord], elapsed_s: f64) -> Value {
-    let s = &source.scenario;
-    let f = s.file.frequency_hz;
-    let modes = s.wheel.modes();
-    let mode_hz: Vec<f64> = modes.iter().map(|m| m.frequency_hz).collect();
-    let unstable: Vec<Value> = records
-        .iter()
-        .filter_map(|r| r.outcome.as_ref().ok().map(|a| (r.index, a)))
-        .flat_map(|(case, a)| {
-            a.unstable.iter().map(move |u| {
-                json!({
-                    "case": case,
-                    "frequency_hz": u.frequency_hz,
-                    "re_lambda": u.re_lambda,
-                    "sense": u.sense,
-                    "mode_index": u.mode.map(|m| m.index),
-                    "mode_hz": u.mode.map(|m| m.frequency_hz),
-                    "mode_share": u.mode.map(|m| m.share),
-                })
-            })
-        })
-        .collect();
-    let with_squeal = records
-        .iter()
-        .filter(|r| r.outcome.as_ref().is_ok_and(|a| !a.unstable.is_empty()))
-        .count();
-    let failed: Vec<Value> = records
-        .iter()
-        .filter_map(|r| {
-            r.outcome
-                .as_ref()
-                .err()
-                .map(|e| json!({ "case": r.index, "error": e }))
-        })
-        .collect();
-    let occurrence: Vec<Value> = band_occurrence(records, f.min, f.max)
-        .iter()
-        .map(|b| json!({ "centre_hz": b.centre_hz, "band_hz": b.band_hz, "cases": b.cases, "fraction": b.fraction }))
-        .collect();
-    let by_mode: Vec<Value> = mode_occurrence(records, &mode_hz)
-        .iter()
-        .map(|m| {
-            let mode = &modes[m.mode_index];
-            json!({
-                "mode_index": m.mode_index,
-                "mode_hz": m.mode_hz,
-                "family": mode.family,
-                "nodal_diameters": mode.nodal_diameters,
-                "member": mode.member,
-                "cases": m.cases,
-                "fraction": m.fraction,
-                "mean_squeal_hz": m.mean_squeal_hz,
-                "squeal_hz_range": m.squeal_hz_range,
-            })
-        })
-        .collect();
-    let mut dropped = serde_json::Map::new();
-    for r in records {
-        for name in &r.dropped {
-            let n = dropped.get(name).and_then(Value::as_u64).unwrap_or(0);
-            dropped.insert(name.clone(), json!(n + 1));
-        }
-    }
-    let closed_loop: Vec<Value> = records
-        .iter()
-        .filter_map(|r| r.outcome.as_ref().ok().and_then(|a| a.closed_loop.as_ref()).map(|p| (r.index, p)))
-        .flat_map(|(case, poles)| {
-            poles.iter().filter(|p| p.growth_rate_per_s > 0.0).map(move |p| {
-                json!({ "case": case, "frequency_hz": p.frequency_hz, "growth_rate_per_s": p.growth_rate_per_s })
-            })
-        })
-        .collect();
-    let evaluations: usize = records
-        .iter()
-        .filter_map(|r| r.outcome.as_ref().ok())
-        .map(|a| a.evaluations)
-        .sum();
-    let truncated = records
-        .iter()
-        .filter(|r| r.outcome.as_ref().is_ok_and(|a| a.truncated))
-        .count();
-    let a = &s.analysis;
-    let mut out = source.record(
-        "squeal-sweep-summary/1",
-        json!({
-        "cases": records.len(),
-        "cases_with_squeal": with_squeal,
-        "cases_failed": failed.len(),
-        "frequency_hz": { "min": f.min, "max": f.max },
-        "unstable": unstable,
-        "occurrence": occurrence,
-        "occurrence_by_mode": by_mode,
-        "dropped_contacts": dropped,
-        "failed": failed,
-        "analysis": {
-            "min_normal_force_n": a.min_normal_force_n,
-            "points_per_decade": a.scan.points_per_decade,
-            "max_relative_change": a.scan.max_relative_change,
-            "frequency_tolerance_hz": a.scan.frequency_tolerance_hz,
-            "evaluations": evaluations,
-            "cases_truncated": truncated,
-        },
-        "elapsed_s": elapsed_s,
-        }),
-    );
-    if records
-        .iter()
-        .any(|r| r.outcome.as_ref().is_ok_and(|a| a.closed_loop.is_some()))
-    {
-        out["closed_loop_unstable_poles"] = json!(closed_loop);
-    }
-    out
 }
 
 fn unstable_csv(records: &[CaseRecord]) -> String {

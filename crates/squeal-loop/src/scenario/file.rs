@@ -51,7 +51,7 @@ pub struct ScenarioFile {
 }
 
 /// `{ "min": .., "max": .. }` in Hz.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FrequencyRange {
     /// Lowest frequency, Hz (> 0).
@@ -82,7 +82,7 @@ pub enum ModalModelSpec {
 }
 
 /// A damping edit of the paper's damping study.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DampingMultiplier {
     /// Frequency near which the mode is chosen, Hz.
