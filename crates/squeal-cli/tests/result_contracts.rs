@@ -24,10 +24,65 @@ fn run(args: &[&str]) -> Vec<u8> {
 /// Reads `path` as a `T` and writes it again as the commands do: the same bytes.
 fn round_trips<T: Serialize + DeserializeOwned>(path: &Path) -> Value {
     let text = std::fs::read_to_string(path).unwrap();
-    let typed: T = serde_json::from_str(&text).unwrap();
+    let typed: T = serde_json::from_value(exact_numbers(&text)).unwrap();
     let again = serde_json::to_string_pretty(&typed).unwrap() + "\n";
     assert_eq!(again, text, "{} does not round-trip", path.display());
     serde_json::from_str(&text).unwrap()
+}
+
+/// `text` parsed, its fractional numbers correctly rounded to f64. (serde_json's default
+/// float parser may land one ulp off; its `float_roundtrip` feature would change how every
+/// input file is read. The number literals are taken from the text in document order,
+/// which is the order of the parsed value with `preserve_order`.)
+fn exact_numbers(text: &str) -> Value {
+    let mut literals = Vec::new();
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        if c == '"' {
+            let mut escaped = false;
+            for (_, c) in chars.by_ref() {
+                match (escaped, c) {
+                    (false, '"') => break,
+                    (false, '\\') => escaped = true,
+                    _ => escaped = false,
+                }
+            }
+        } else if c == '-' || c.is_ascii_digit() {
+            let mut end = i + c.len_utf8();
+            while let Some(&(j, d)) = chars.peek() {
+                if !(d.is_ascii_digit() || "+-.eE".contains(d)) {
+                    break;
+                }
+                end = j + d.len_utf8();
+                chars.next();
+            }
+            literals.push(&text[i..end]);
+        }
+    }
+    let mut value: Value = serde_json::from_str(text).unwrap();
+    let mut literals = literals.into_iter();
+    fix_numbers(&mut value, &mut literals);
+    assert!(
+        literals.next().is_none(),
+        "more number literals than numbers"
+    );
+    value
+}
+
+/// Replaces the fractional numbers of `value`, in document order, by `literals` parsed
+/// with the standard library (correctly rounded).
+fn fix_numbers<'a>(value: &mut Value, literals: &mut impl Iterator<Item = &'a str>) {
+    match value {
+        Value::Number(n) => {
+            let literal = literals.next().expect("a literal per number");
+            if literal.contains(['.', 'e', 'E']) {
+                *n = serde_json::Number::from_f64(literal.parse().unwrap()).unwrap();
+            }
+        }
+        Value::Array(items) => items.iter_mut().for_each(|v| fix_numbers(v, literals)),
+        Value::Object(map) => map.values_mut().for_each(|v| fix_numbers(v, literals)),
+        _ => {}
+    }
 }
 
 /// The schema node `node` points to (`$ref` into `#/$defs/...` followed).
@@ -134,6 +189,51 @@ fn sweep_summary_round_trips_and_matches_its_schema() {
     let mut missing = Vec::new();
     undeclared(&extra, &schema, &schema, "$", &mut missing);
     assert_eq!(missing, ["$.unstable[0].no_such_key"]);
+    // `simulate --from-sweep` reads it through the type: a missing or ill-typed field is an
+    // error naming it, not a default.
+    for (edit, field) in [
+        (json!({ "seed": "three" }), "seed"),
+        (json!({ "cases_with_squeal": null }), "cases_with_squeal"),
+    ] {
+        let mut broken = written.clone();
+        for (k, v) in edit.as_object().unwrap() {
+            broken[k] = v.clone();
+        }
+        from_sweep_fails_naming(&dir, &sc, &broken, field);
+    }
+    let mut broken = written.clone();
+    broken["unstable"][0]
+        .as_object_mut()
+        .unwrap()
+        .remove("mode_index");
+    from_sweep_fails_naming(
+        &dir,
+        &sc,
+        &broken,
+        "unstable[0]: missing field `mode_index`",
+    );
+}
+
+/// `squeal simulate --from-sweep` on a sweep directory holding `summary` fails with a
+/// one-line error naming `field`.
+fn from_sweep_fails_naming(dir: &Path, scenario: &str, summary: &Value, field: &str) {
+    let sweep = dir.join("broken-sweep");
+    std::fs::create_dir_all(&sweep).unwrap();
+    std::fs::write(sweep.join("summary.json"), summary.to_string()).unwrap();
+    let o = squeal(&[
+        "simulate",
+        scenario,
+        "--from-sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        dir.join("never").to_str().unwrap(),
+        "--no-figures",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains(field),
+        "--from-sweep with a bad `{field}`: {err}"
+    );
 }
 
 #[test]

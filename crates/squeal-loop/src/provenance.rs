@@ -45,8 +45,18 @@ impl Provenance {
         }
     }
 
+    /// The provenance of the result file `text`, which must be of format `schema`; a
+    /// missing or ill-typed field is an error naming it. (Read on its own because the
+    /// result types flatten it in, and serde reports errors in flattened fields without
+    /// their name.)
+    pub fn from_json(text: &str, schema: &str) -> crate::Result<Self> {
+        let provenance: Self = crate::scenario::parse_json(text)?;
+        provenance.expect_schema(schema)?;
+        Ok(provenance)
+    }
+
     /// An error unless this record is of format `schema`.
-    pub fn expect_schema(&self, schema: &str) -> crate::Result<()> {
+    fn expect_schema(&self, schema: &str) -> crate::Result<()> {
         if self.schema == schema {
             Ok(())
         } else {

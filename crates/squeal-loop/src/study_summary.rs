@@ -259,12 +259,11 @@ impl StudySummary {
         }
     }
 
-    /// Reads a summary, naming the JSON path of a missing or malformed field; an error too
+    /// Reads a summary, naming the JSON path of a missing or ill-typed field; an error too
     /// if the file is of another format.
     pub fn from_json(text: &str) -> Result<Self> {
-        let summary: Self = parse_json(text)?;
-        summary.provenance.expect_schema(Self::SCHEMA)?;
-        Ok(summary)
+        Provenance::from_json(text, Self::SCHEMA)?;
+        parse_json(text)
     }
 
     /// The cases with at least one possible squeal frequency, rising.

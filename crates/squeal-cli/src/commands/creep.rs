@@ -36,7 +36,7 @@ pub fn run(args: &Args) -> Result<()> {
         &spec,
         &lin,
         &problem.law.coefficients(),
-        provenance::sha256_hex(text.as_bytes()),
+        squeal_loop::sha256_hex(text.as_bytes()),
     );
     match args.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&out)?),
