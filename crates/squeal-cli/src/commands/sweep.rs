@@ -37,7 +37,8 @@ pub fn run(args: &Args) -> Result<()> {
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
-    if !args.tones.is_empty() && !(args.tone_tolerance > 0.0 && args.tone_tolerance < 1.0) {
+    let tolerance_in_range = args.tone_tolerance > 0.0 && args.tone_tolerance < 1.0;
+    if !args.tones.is_empty() && !tolerance_in_range {
         anyhow::bail!(
             "--tone-tolerance: {} is outside the allowed range (0, 1)",
             args.tone_tolerance
