@@ -12,7 +12,7 @@ use serde::de::DeserializeOwned;
 use serde_json::{Map, Value, json};
 use squeal_loop::{DampingReport, StudySummary};
 use squeal_time::CaseSummary;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Runs the binary with `args`, which must succeed; its standard output.
 fn run(args: &[&str]) -> Vec<u8> {
@@ -162,26 +162,41 @@ fn declared_by_schema(format: &str, written: &Value) {
     );
 }
 
-#[test]
-fn sweep_summary_round_trips_and_matches_its_schema() {
-    let dir = temp("sweep");
+/// Runs `squeal COMMAND SCENARIO --out OUT ARGS...` on the test scenario in a scratch
+/// directory `name`; checks that `OUT/FILE` round-trips through `T` and that every key it
+/// holds is declared by `squeal schema FORMAT`. The directory, the scenario path and the
+/// file as written.
+fn written<T: Serialize + DeserializeOwned>(
+    name: &str,
+    command: &str,
+    args: &[&str],
+    file: &str,
+    format: &str,
+) -> (PathBuf, String, Value) {
+    let dir = temp(name);
     let sc = write_scenario(&dir, &scenario());
     let out = dir.join("out");
-    run(&[
+    let mut all = vec![command, &sc, "--out", out.to_str().unwrap()];
+    all.extend_from_slice(args);
+    run(&all);
+    let value = round_trips::<T>(&out.join(file));
+    declared_by_schema(format, &value);
+    (dir, sc, value)
+}
+
+#[test]
+fn sweep_summary_round_trips_and_matches_its_schema() {
+    let (dir, sc, written) = written::<StudySummary>(
         "sweep",
-        &sc,
-        "--out",
-        out.to_str().unwrap(),
-        "--tones",
-        "1500,2500",
-        "--no-figures",
-    ]);
-    let written = round_trips::<StudySummary>(&out.join("summary.json"));
+        "sweep",
+        &["--tones", "1500,2500", "--no-figures"],
+        "summary.json",
+        "summary",
+    );
     assert!(
         !written["unstable"].as_array().unwrap().is_empty() && written["tones"].is_object(),
         "the test study must squeal and compare tones, so that those keys are checked"
     );
-    declared_by_schema("summary", &written);
     // The schema names what it does not declare: the checker can fail.
     let mut extra = written.clone();
     extra["unstable"][0]["no_such_key"] = json!(1);
@@ -238,37 +253,22 @@ fn from_sweep_fails_naming(dir: &Path, scenario: &str, summary: &Value, field: &
 
 #[test]
 fn damping_report_round_trips_and_matches_its_schema() {
-    let dir = temp("damping");
-    let sc = write_scenario(&dir, &scenario());
-    let out = dir.join("out");
-    run(&[
+    written::<DampingReport>(
         "damping",
-        &sc,
-        "--out",
-        out.to_str().unwrap(),
-        "--mode",
-        "1420:20",
-    ]);
-    let written = round_trips::<DampingReport>(&out.join("damping.json"));
-    declared_by_schema("damping", &written);
+        "damping",
+        &["--mode", "1420:20"],
+        "damping.json",
+        "damping",
+    );
 }
 
 #[test]
 fn case_summary_round_trips_and_matches_its_schema() {
-    let dir = temp("simulate");
-    let sc = write_scenario(&dir, &scenario());
-    let out = dir.join("out");
-    run(&[
+    written::<CaseSummary>(
         "simulate",
-        &sc,
-        "--out",
-        out.to_str().unwrap(),
-        "--case",
-        "1",
-        "--duration",
-        "0.05",
-        "--no-figures",
-    ]);
-    let written = round_trips::<CaseSummary>(&out.join("case-1").join("summary.json"));
-    declared_by_schema("case-summary", &written);
+        "simulate",
+        &["--case", "1", "--duration", "0.05", "--no-figures"],
+        "case-1/summary.json",
+        "case-summary",
+    );
 }
