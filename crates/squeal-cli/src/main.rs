@@ -6,6 +6,10 @@
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod commands;
+mod figure_provenance;
+mod finite;
+mod result_set;
+mod stdout;
 mod input;
 mod plots;
 mod progress;

@@ -1,0 +1,432 @@
+//! Safe results: every file of a run lands whole, and the folder says whether the set is.
+//!
+//! Each file is written to a temporary name in its own folder and renamed into place (a
+//! rename within one file system is atomic on POSIX), so a reader never sees a half-written
+//! file under its real name. `manifest.json` is written last, the same way: it lists every
+//! file of the run with its size and SHA-256 and the provenance (scenario, its SHA-256,
+//! version, seed, command line). A folder without a manifest, or whose files do not match
+//! it, holds no complete result set.
+//!
+//! Rerun rule: a run into a folder that holds an earlier result set first removes that set's
+//! files (by its manifest, or by the journal `.squeal-journal` a killed run leaves behind:
+//! the names it had begun to write, one a line). A folder holding anything else is refused
+//! unless `--force`, so that a typo in `--out` cannot mix results with unrelated files and an
+//! old run's figures never sit beside a new run's numbers.
+
+use crate::finite;
+use crate::provenance::sha256_hex;
+use anyhow::{Context, Result, bail};
+use serde::Serialize;
+use serde_json::{Value, json};
+use std::io::Write as _;
+use std::path::{Component, Path, PathBuf};
+
+/// The manifest's schema name.
+pub const MANIFEST_SCHEMA: &str = "squeal-manifest/1";
+/// Name of the journal of files begun by a run that has not finished.
+const JOURNAL: &str = ".squeal-journal";
+
+/// One file of a result set, as the manifest lists it.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct FileEntry {
+    /// Path relative to the result set's folder, `/`-separated.
+    pub path: String,
+    /// Size, bytes.
+    pub bytes: u64,
+    /// Lower-case hex SHA-256 of the content.
+    pub sha256: String,
+}
+
+/// The files of one run, written safely, with their manifest.
+pub struct ResultSet {
+    dir: PathBuf,
+    manifest_name: String,
+    provenance: Value,
+    files: Vec<FileEntry>,
+}
+
+impl ResultSet {
+    /// A result set that owns the folder `dir` (created if needed). `provenance` is the JSON
+    /// object of what every result file records (see `Source::record`).
+    pub fn folder(dir: &Path, force: bool, provenance: Value) -> Result<Self> {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let set = Self::new(dir, "manifest.json", provenance);
+        set.remove_previous()?;
+        if !force && let Some(other) = first_entry(dir)? {
+            bail!(
+                "--out {}: the folder is not empty and holds no squeal result set (no manifest.json; \
+                 found {}); choose an empty folder or pass --force to write into it",
+                dir.display(),
+                other
+            );
+        }
+        Ok(set)
+    }
+
+    /// A result set of named files inside a folder it does not own (e.g. `wheel-fe --out
+    /// wheel.json` and the figures beside it): its manifest is `<stem>.manifest.json`, and a
+    /// file it would overwrite that no earlier manifest of the same name lists is refused
+    /// unless `force`.
+    pub fn beside(main_file: &Path, force: bool, provenance: Value) -> Result<Self> {
+        let dir = match main_file.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let stem = main_file
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .with_context(|| format!("--out {}: not a file name", main_file.display()))?;
+        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+        let set = Self::new(&dir, &format!("{stem}.manifest.json"), provenance);
+        set.remove_previous()?;
+        if !force && main_file.exists() {
+            bail!(
+                "--out {}: the file exists and is not listed in {}; remove it or pass --force to overwrite it",
+                main_file.display(),
+                set.manifest_name
+            );
+        }
+        Ok(set)
+    }
+
+    fn new(dir: &Path, manifest_name: &str, provenance: Value) -> Self {
+        Self {
+            dir: dir.to_path_buf(),
+            manifest_name: manifest_name.to_owned(),
+            provenance,
+            files: Vec::new(),
+        }
+    }
+
+    /// The folder the files land in.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// The provenance object this set records.
+    pub fn provenance(&self) -> &Value {
+        &self.provenance
+    }
+
+    /// Writes `bytes` to `rel` (a relative path inside the set's folder) through a temporary
+    /// file, and lists it in the manifest.
+    pub fn write(&mut self, rel: &str, bytes: &[u8]) -> Result<()> {
+        let target = self.path_of(rel)?;
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        self.journal(rel)?;
+        write_atomically(&target, bytes)?;
+        let entry = FileEntry {
+            path: rel.to_owned(),
+            bytes: bytes.len() as u64,
+            sha256: sha256_hex(bytes),
+        };
+        match self.files.iter_mut().find(|f| f.path == rel) {
+            Some(f) => *f = entry,
+            None => self.files.push(entry),
+        }
+        Ok(())
+    }
+
+    /// Writes `value` as pretty JSON (with a final newline), refusing NaN and infinity with
+    /// the JSON path of the offending number.
+    pub fn write_json<T: Serialize + ?Sized>(&mut self, rel: &str, value: &T) -> Result<()> {
+        finite::check_json(value).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
+        let text = serde_json::to_string_pretty(value)? + "\n";
+        self.write(rel, text.as_bytes())
+    }
+
+    /// Writes CSV text, refusing non-finite numbers with their row and column.
+    pub fn write_csv(&mut self, rel: &str, text: &str) -> Result<()> {
+        finite::check_csv(text).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
+        self.write(rel, text.as_bytes())
+    }
+
+    /// Ends the run: writes the manifest (last, atomically) and removes the journal.
+    pub fn finish(self) -> Result<()> {
+        let mut manifest = json!({ "schema": MANIFEST_SCHEMA });
+        if let (Some(m), Value::Object(p)) = (manifest.as_object_mut(), &self.provenance) {
+            for (k, v) in p {
+                if k != "schema" {
+                    m.insert(k.clone(), v.clone());
+                }
+            }
+            m.insert(
+                "command_line".to_owned(),
+                json!(std::env::args().collect::<Vec<_>>()),
+            );
+            m.insert("files".to_owned(), serde_json::to_value(&self.files)?);
+        }
+        let text = serde_json::to_string_pretty(&manifest)? + "\n";
+        write_atomically(&self.dir.join(&self.manifest_name), text.as_bytes())?;
+        remove_if_present(&self.dir.join(self.journal_name()))
+    }
+
+    fn journal_name(&self) -> String {
+        match self.manifest_name.as_str() {
+            "manifest.json" => JOURNAL.to_owned(),
+            other => format!("{JOURNAL}-{other}"),
+        }
+    }
+
+    fn journal(&self, rel: &str) -> Result<()> {
+        let path = self.dir.join(self.journal_name());
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .with_context(|| format!("writing {}", path.display()))?;
+        writeln!(f, "{rel}").with_context(|| format!("writing {}", path.display()))
+    }
+
+    fn path_of(&self, rel: &str) -> Result<PathBuf> {
+        let p = Path::new(rel);
+        let plain = p.components().all(|c| matches!(c, Component::Normal(_)));
+        if rel.is_empty() || !plain {
+            bail!("result file name {rel:?} must be a relative path without `..`");
+        }
+        Ok(self.dir.join(p))
+    }
+
+    /// Removes the files of an earlier set (complete: its manifest; interrupted: its
+    /// journal), then the manifest and journal themselves, then folders left empty.
+    fn remove_previous(&self) -> Result<()> {
+        let manifest = self.dir.join(&self.manifest_name);
+        let journal = self.dir.join(self.journal_name());
+        let mut listed = Vec::new();
+        if manifest.exists() {
+            let text = std::fs::read_to_string(&manifest)
+                .with_context(|| format!("reading {}", manifest.display()))?;
+            let m: Value = serde_json::from_str(&text).with_context(|| {
+                format!(
+                    "{}: not a squeal manifest (remove it to reuse the folder)",
+                    manifest.display()
+                )
+            })?;
+            if m["schema"] != MANIFEST_SCHEMA {
+                bail!(
+                    "{}: schema is {}, expected {MANIFEST_SCHEMA} (remove it to reuse the folder)",
+                    manifest.display(),
+                    m["schema"]
+                );
+            }
+            for f in m["files"].as_array().into_iter().flatten() {
+                if let Some(p) = f["path"].as_str() {
+                    listed.push(p.to_owned());
+                }
+            }
+        }
+        if journal.exists() {
+            let text = std::fs::read_to_string(&journal)
+                .with_context(|| format!("reading {}", journal.display()))?;
+            listed.extend(text.lines().map(str::to_owned));
+        }
+        for rel in &listed {
+            let Ok(path) = self.path_of(rel) else {
+                bail!(
+                    "{}: lists {rel:?}, which is outside the folder; remove the manifest by hand",
+                    manifest.display()
+                );
+            };
+            remove_if_present(&path)?;
+            remove_if_present(&temporary_name(&path))?;
+            let mut dir = path.parent();
+            while let Some(d) = dir {
+                if d == self.dir || std::fs::remove_dir(d).is_err() {
+                    break;
+                }
+                dir = d.parent();
+            }
+        }
+        remove_if_present(&manifest)?;
+        remove_if_present(&journal)
+    }
+}
+
+/// The first entry of `dir`, if any (a name to show in the refusal).
+fn first_entry(dir: &Path) -> Result<Option<String>> {
+    let mut entries =
+        std::fs::read_dir(dir).with_context(|| format!("reading {}", dir.display()))?;
+    Ok(entries
+        .next()
+        .transpose()
+        .with_context(|| format!("reading {}", dir.display()))?
+        .map(|e| e.file_name().to_string_lossy().into_owned()))
+}
+
+fn remove_if_present(path: &Path) -> Result<()> {
+    match std::fs::remove_file(path) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(e).with_context(|| format!("removing {}", path.display())),
+    }
+}
+
+fn temporary_name(target: &Path) -> PathBuf {
+    let name = target
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    target.with_file_name(format!(".{name}.squeal-tmp"))
+}
+
+/// Writes through a temporary file beside `target`, then renames it into place. On any
+/// error the temporary file is removed and `target` is untouched.
+fn write_atomically(target: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = temporary_name(target);
+    let written = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_data()?;
+        drop(f);
+        std::fs::rename(&tmp, target)
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e).with_context(|| format!("writing {}", target.display()));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!(
+            "squeal-result-set-{}-{name}",
+            std::process::id()
+        ));
+        let _ = std::fs::remove_dir_all(&d);
+        d
+    }
+
+    fn provenance() -> Value {
+        json!({ "schema": "x/1", "scenario": "test", "seed": 3 })
+    }
+
+    fn read_manifest(dir: &Path) -> Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap())
+            .unwrap()
+    }
+
+    #[test]
+    fn manifest_lists_every_file_with_size_and_hash() {
+        let d = scratch("manifest");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        set.write("a.csv", b"x,y\n1,2\n").unwrap();
+        set.write("case-0/b.json", b"{}\n").unwrap();
+        set.finish().unwrap();
+        let m = read_manifest(&d);
+        assert_eq!(m["schema"], MANIFEST_SCHEMA);
+        assert_eq!(m["seed"], 3);
+        let files = m["files"].as_array().unwrap();
+        assert_eq!(files.len(), 2);
+        assert_eq!(files[0]["path"], "a.csv");
+        assert_eq!(files[0]["bytes"], 8);
+        // Independent check of the hash: the SHA-256 of "abc" (FIPS 180-2, appendix B.1).
+        assert_eq!(
+            sha256_hex(b"abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+        );
+        assert_eq!(files[1]["sha256"], sha256_hex(b"{}\n"));
+        assert!(!d.join(JOURNAL).exists());
+    }
+
+    #[test]
+    fn a_rerun_removes_the_previous_set_and_keeps_nothing_stale() {
+        let d = scratch("rerun");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        set.write("old-figure.svg", b"<svg/>").unwrap();
+        set.write("case-7/summary.json", b"{}").unwrap();
+        set.finish().unwrap();
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        assert!(!d.join("old-figure.svg").exists());
+        assert!(!d.join("case-7").exists());
+        set.write("new.csv", b"a\n").unwrap();
+        set.finish().unwrap();
+        let names: Vec<_> = std::fs::read_dir(&d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        assert_eq!(names.len(), 2, "{names:?}");
+    }
+
+    #[test]
+    fn an_interrupted_run_leaves_no_manifest_and_is_cleaned_by_the_next() {
+        let d = scratch("interrupted");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        set.write("summary.json", b"{}").unwrap();
+        drop(set); // killed before finish
+        assert!(!d.join("manifest.json").exists());
+        assert!(d.join("summary.json").exists());
+        let set = ResultSet::folder(&d, false, provenance()).unwrap();
+        assert!(!d.join("summary.json").exists());
+        set.finish().unwrap();
+    }
+
+    #[test]
+    fn a_foreign_folder_is_refused_unless_forced() {
+        let d = scratch("foreign");
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(d.join("notes.txt"), "mine").unwrap();
+        let e = ResultSet::folder(&d, false, provenance())
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("--force") && e.contains("notes.txt"), "{e}");
+        let set = ResultSet::folder(&d, true, provenance()).unwrap();
+        set.finish().unwrap();
+        assert!(d.join("notes.txt").exists(), "--force never deletes foreign files");
+    }
+
+    #[test]
+    fn non_finite_numbers_are_refused_before_anything_is_written() {
+        let d = scratch("nan");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        let e = set
+            .write_json("summary.json", &json!({ "a": 1.0 }))
+            .and_then(|()| set.write_json("loci.json", &vec![1.0, f64::NAN]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("loci.json: [1]: NaN"), "{e}");
+        assert!(!d.join("loci.json").exists());
+        let e = set
+            .write_csv("u.csv", "f,re\n1,inf\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("u.csv") && e.contains("column re"), "{e}");
+    }
+
+    #[test]
+    fn names_outside_the_folder_are_refused() {
+        let d = scratch("escape");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        assert!(set.write("../x", b"").is_err());
+        assert!(set.write("/tmp/x", b"").is_err());
+    }
+
+    #[test]
+    fn beside_refuses_an_unlisted_file_and_replaces_its_own() {
+        let d = scratch("beside");
+        std::fs::create_dir_all(&d).unwrap();
+        let main = d.join("wheel.json");
+        std::fs::write(&main, "user's").unwrap();
+        let e = ResultSet::beside(&main, false, provenance())
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("--force"), "{e}");
+        let mut set = ResultSet::beside(&main, true, provenance()).unwrap();
+        set.write("wheel.json", b"{}").unwrap();
+        set.write("wheel-mesh.svg", b"<svg/>").unwrap();
+        set.finish().unwrap();
+        assert!(d.join("wheel.manifest.json").exists());
+        // Its own earlier output is replaced without --force.
+        let set = ResultSet::beside(&main, false, provenance()).unwrap();
+        assert!(!d.join("wheel-mesh.svg").exists());
+        set.finish().unwrap();
+    }
+}

@@ -1,0 +1,32 @@
+//! Standard output that a closed pipe or a full disk cannot crash.
+//!
+//! `print!` panics when the write fails (`squeal sweep | head -0`, `> /dev/full`). Tables
+//! and JSON go through [`emit`] instead: a closed reader ends the program quietly with the
+//! status a shell reports for SIGPIPE (141), any other failure is an ordinary one-line error.
+
+use anyhow::{Context, Result};
+use std::io::Write as _;
+
+/// The exit status of a program whose reader went away (128 + SIGPIPE).
+pub const CLOSED_PIPE_STATUS: u8 = 141;
+
+/// The reader of standard output has gone away: nothing more to say, to anyone.
+#[derive(Debug)]
+pub struct ClosedPipe;
+
+impl std::fmt::Display for ClosedPipe {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("standard output was closed")
+    }
+}
+
+impl std::error::Error for ClosedPipe {}
+
+/// Writes `text` to standard output and flushes it.
+pub fn emit(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ClosedPipe.into()),
+        other => other.context("writing to standard output"),
+    }
+}
