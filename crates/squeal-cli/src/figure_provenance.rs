@@ -12,6 +12,19 @@ use anyhow::{Result, bail};
 /// The PNG text keyword that holds the provenance JSON.
 pub const PNG_KEYWORD: &str = "squeal-provenance";
 
+/// The figure file `bytes` of type `extension` (`svg` or `png`) with `provenance` inside.
+pub fn with_provenance(extension: &str, bytes: &[u8], provenance: &str) -> Result<Vec<u8>> {
+    match extension {
+        "svg" => {
+            let svg = std::str::from_utf8(bytes)
+                .map_err(|_| anyhow::anyhow!("the SVG figure is not UTF-8 text"))?;
+            Ok(svg_with_metadata(svg, provenance)?.into_bytes())
+        }
+        "png" => png_with_text(bytes, provenance),
+        other => bail!("figure type {other:?}: only svg and png carry provenance"),
+    }
+}
+
 /// `svg` with a `<metadata>` element holding `provenance` after the root start tag.
 pub fn svg_with_metadata(svg: &str, provenance: &str) -> Result<String> {
     let Some(root) = svg.find("<svg") else {

@@ -328,7 +328,10 @@ mod tests {
     fn csv_cells_are_checked_by_column() {
         assert_eq!(check_csv("a,b\n1,2\n3,4\n"), Ok(()));
         let e = check_csv("case,re_lambda\n0,1.5\n1,NaN\n").unwrap_err();
-        assert!(e.contains("row 2") && e.contains("re_lambda") && e.contains("NaN"), "{e}");
+        assert!(
+            e.contains("row 2") && e.contains("re_lambda") && e.contains("NaN"),
+            "{e}"
+        );
         let e = check_csv("f,x\n1,-inf\n").unwrap_err();
         assert!(e.contains("column x: -inf"), "{e}");
         // Text that merely contains the letters is not a number.

@@ -3,18 +3,17 @@
 //! Only this crate talks to people: it reads files, converts nothing itself (the scenario
 //! model does, once), and writes JSON, CSV, tables and figures. Errors end the program with a
 //! non-zero status and one line naming the field, the value and the allowed range.
-#![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod commands;
 mod figure_provenance;
 mod finite;
-mod result_set;
-mod stdout;
 mod input;
 mod plots;
 mod progress;
 mod provenance;
+mod result_set;
 mod scenario_source;
+mod stdout;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -69,8 +68,9 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.is::<stdout::ClosedPipe>() => ExitCode::from(stdout::CLOSED_PIPE_STATUS),
         Err(e) => {
-            eprintln!("error: {}", one_line(&e));
+            stdout::note!("error: {}", one_line(&e));
             ExitCode::from(2)
         }
     }

@@ -1,7 +1,9 @@
 //! The figures each command writes: results turned into the plain data `squeal_figures`
-//! draws, written next to the command's other files.
+//! draws, written into the command's result set with its provenance inside each file.
 
-use anyhow::Result;
+use crate::figure_provenance;
+use crate::result_set::ResultSet;
+use anyhow::{Context, Result};
 use num_complex::Complex64 as C;
 use squeal_figures::{
     self as figures, CaseHistory, ContactHistory, Crossing, Format, Line, Marker, Quad, Series,
@@ -13,6 +15,35 @@ use std::path::{Path, PathBuf};
 
 /// SVG for reading, PNG for reports.
 pub const FORMATS: [Format; 2] = [Format::Svg, Format::Png];
+
+/// Draws one figure into `set` as `rel.svg` and `rel.png`. `squeal_figures` writes to a
+/// staging name in the same folder (journalled, so a killed run leaves nothing the next run
+/// does not remove); the bytes are read back, given the set's provenance (SVG metadata, PNG
+/// text chunk) and written through the set. Returns the names written.
+fn figure(
+    set: &mut ResultSet,
+    rel: &str,
+    draw: impl FnOnce(&Path) -> figures::Result<Vec<PathBuf>>,
+) -> Result<Vec<String>> {
+    let extensions = FORMATS.map(Format::extension);
+    let staged = set.stage(rel, &extensions)?;
+    let mut provenance = set.provenance().clone();
+    provenance["schema"] = serde_json::json!("squeal-figure/1");
+    provenance["figure"] = serde_json::json!(rel);
+    let provenance = provenance.to_string();
+    let mut names = Vec::new();
+    for path in draw(&staged)? {
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        let bytes = std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+        std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+        let name = format!("{rel}.{ext}");
+        let marked = figure_provenance::with_provenance(ext, &bytes, &provenance)
+            .with_context(|| name.clone())?;
+        set.write(&name, &marked)?;
+        names.push(name);
+    }
+    Ok(names)
+}
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
 
@@ -41,13 +72,13 @@ fn tone_markers<'a>(tones: &[f64], labels: &'a [String]) -> Vec<Marker<'a>> {
 /// mobility at the flange contact, normal dashed and lateral solid) and the occurrence
 /// against frequency in 1 % bands, tones marked.
 pub fn sweep(
-    out: &Path,
+    set: &mut ResultSet,
     title: &str,
     records: &[CaseRecord],
     model: &CaseModel,
     grid_hz: &[f64],
     tones: &[f64],
-) -> Result<Vec<PathBuf>> {
+) -> Result<Vec<String>> {
     let dots: Vec<SquealDot> = records
         .iter()
         .filter_map(|r| r.outcome.as_ref().ok().map(|a| (r.index, a)))
@@ -89,18 +120,20 @@ pub fn sweep(
     ];
     let labels = tone_labels(tones);
     let marks = tone_markers(tones, &labels);
-    let mut written = figures::squeal_dots_over_mobility(
-        &out.join("fig4-squeal-dots"),
-        &FORMATS,
-        &figures::SquealDots {
-            title,
-            cases: records.len().max(1),
-            dots: &dots,
-            mobility: &series,
-            markers: &marks,
-            ..Default::default()
-        },
-    )?;
+    let mut written = figure(set, "fig4-squeal-dots", |base| {
+        figures::squeal_dots_over_mobility(
+            base,
+            &FORMATS,
+            &figures::SquealDots {
+                title,
+                cases: records.len().max(1),
+                dots: &dots,
+                mobility: &series,
+                markers: &marks,
+                ..Default::default()
+            },
+        )
+    })?;
     // 1 % wide bands: narrow enough to tell 1420 from 1550 Hz.
     let bands = figures::constant_ratio_bands(grid_hz[0], grid_hz[grid_hz.len() - 1], 1.01);
     let fraction: Vec<f64> = bin_occurrence(records, &bands)
@@ -108,18 +141,20 @@ pub fn sweep(
         .map(|(_, f)| f)
         .collect();
     let hist_title = format!("{title}: occurrence");
-    written.extend(figures::occurrence_histogram(
-        &out.join("occurrence"),
-        &FORMATS,
-        &figures::Occurrence {
-            title: &hist_title,
-            bands: &bands,
-            fraction: &fraction,
-            markers: &marks,
-            bar_label: "cases with possible squeal in the 1 % band",
-            ..Default::default()
-        },
-    )?);
+    written.extend(figure(set, "occurrence", |base| {
+        figures::occurrence_histogram(
+            base,
+            &FORMATS,
+            &figures::Occurrence {
+                title: &hist_title,
+                bands: &bands,
+                fraction: &fraction,
+                markers: &marks,
+                bar_label: "cases with possible squeal in the 1 % band",
+                ..Default::default()
+            },
+        )
+    })?);
     Ok(written)
 }
 
@@ -127,13 +162,13 @@ pub fn sweep(
 /// (x, y, z, spin), and the rail at its reference point (vertical, lateral, longitudinal,
 /// yaw).
 pub fn mobility(
-    out: &Path,
+    set: &mut ResultSet,
     grid_hz: &[f64],
     names: &[&str],
     wheel: &[ContactMatrix],
     rail: &[ContactMatrix],
     rail_ref: Option<&[squeal_frames::Mat6<C>]>,
-) -> Result<Vec<PathBuf>> {
+) -> Result<Vec<String>> {
     let mut written = Vec::new();
     for (part, data) in [("wheel", wheel), ("rail", rail)] {
         if data
@@ -163,15 +198,17 @@ pub fn mobility(
             "{} at the contacts, nominal case",
             if part == "wheel" { "Wheel" } else { "Rail" }
         );
-        written.extend(figures::frequency_lines(
-            &out.join(format!("mobility-{part}")),
-            &FORMATS,
-            &figures::FrequencyLines {
-                title: &t,
-                series: &series,
-                ..Default::default()
-            },
-        )?);
+        written.extend(figure(set, &format!("mobility-{part}"), |base| {
+            figures::frequency_lines(
+                base,
+                &FORMATS,
+                &figures::FrequencyLines {
+                    title: &t,
+                    series: &series,
+                    ..Default::default()
+                },
+            )
+        })?);
     }
     if let Some(r) = rail_ref {
         let dofs = [
@@ -195,27 +232,32 @@ pub fn mobility(
             })
             .collect();
         let t = "Rail at its reference point, nominal case".to_owned();
-        written.extend(figures::frequency_lines(
-            &out.join("mobility-rail-ref"),
-            &FORMATS,
-            &figures::FrequencyLines {
-                title: &t,
-                series: &series,
-                y: figures::Axis::decibel("Mobility (dB re 1 m/(N s); yaw re 1 rad/(N m s))", 1.0),
-                ..Default::default()
-            },
-        )?);
+        written.extend(figure(set, "mobility-rail-ref", |base| {
+            figures::frequency_lines(
+                base,
+                &FORMATS,
+                &figures::FrequencyLines {
+                    title: &t,
+                    series: &series,
+                    y: figures::Axis::decibel(
+                        "Mobility (dB re 1 m/(N s); yaw re 1 rad/(N m s))",
+                        1.0,
+                    ),
+                    ..Default::default()
+                },
+            )
+        })?);
     }
     Ok(written)
 }
 
 /// Eigenvalue loci in the complex plane with the crossings beyond +1.
 pub fn loci(
-    out: &Path,
+    set: &mut ResultSet,
     title: &str,
     samples: &[(f64, Vec<C>)],
     crossings: &[UnstableFrequency],
-) -> Result<Vec<PathBuf>> {
+) -> Result<Vec<String>> {
     let n = samples.iter().map(|s| s.1.len()).max().unwrap_or(0);
     let re: Vec<Vec<f64>> = (0..n)
         .map(|j| {
@@ -255,24 +297,28 @@ pub fn loci(
             label: l,
         })
         .collect();
-    Ok(figures::loci(
-        &out.join("loci"),
-        &FORMATS,
-        &figures::Loci {
-            title,
-            loci: &series,
-            crossings: &marks,
-            ..Default::default()
-        },
-    )?)
+    figure(set, "loci", |base| {
+        figures::loci(
+            base,
+            &FORMATS,
+            &figures::Loci {
+                title,
+                loci: &series,
+                crossings: &marks,
+                ..Default::default()
+            },
+        )
+    })
 }
 
-/// The wheel section's mesh, and a few mode shapes drawn on it.
+/// The wheel section's mesh, and a few mode shapes drawn on it, as `<stem>-mesh` and
+/// `<stem>-mode-<Hz>hz-n<n>` beside the model file.
 pub fn wheel_fe(
-    base: &Path,
+    set: &mut ResultSet,
+    stem: &str,
     result: &wheel_fe::WheelFeResult,
     modes: &[usize],
-) -> Result<Vec<PathBuf>> {
+) -> Result<Vec<String>> {
     let mesh = &result.mesh;
     let quads: Vec<Quad> = mesh
         .elements
@@ -284,17 +330,19 @@ pub fn wheel_fe(
         .collect();
     let regions: Vec<&str> = mesh.regions.iter().map(|r| r.name.as_str()).collect();
     let title = format!("Wheel section mesh ({} elements)", mesh.elements.len());
-    let mut written = figures::section_mesh(
-        &base.with_file_name(format!("{}-mesh", stem(base))),
-        &FORMATS,
-        &figures::SectionMesh {
-            title: &title,
-            nodes: &mesh.nodes,
-            elements: &quads,
-            regions: &regions,
-            ..Default::default()
-        },
-    )?;
+    let mut written = figure(set, &format!("{stem}-mesh"), |base| {
+        figures::section_mesh(
+            base,
+            &FORMATS,
+            &figures::SectionMesh {
+                title: &title,
+                nodes: &mesh.nodes,
+                elements: &quads,
+                regions: &regions,
+                ..Default::default()
+            },
+        )
+    })?;
     for &i in modes {
         let m = &result.modes[i];
         let displacement: Vec<[f64; 2]> = m.field.iter().map(|u| [u[0], u[2]]).collect();
@@ -304,31 +352,30 @@ pub fn wheel_fe(
             m.frequency_hz, m.nodal_diameters
         );
         let title = format!("Wheel mode {label}");
-        written.extend(figures::section_mesh(
-            &base.with_file_name(format!(
-                "{}-mode-{:.0}hz-n{}",
-                stem(base),
-                m.frequency_hz,
-                m.nodal_diameters
-            )),
-            &FORMATS,
-            &figures::SectionMesh {
-                title: &title,
-                nodes: &mesh.nodes,
-                elements: &quads,
-                regions: &regions,
-                displacement: &displacement,
-                displacement_label: &label,
-                ..Default::default()
-            },
-        )?);
+        let name = format!("{stem}-mode-{:.0}hz-n{}", m.frequency_hz, m.nodal_diameters);
+        written.extend(figure(set, &name, |base| {
+            figures::section_mesh(
+                base,
+                &FORMATS,
+                &figures::SectionMesh {
+                    title: &title,
+                    nodes: &mesh.nodes,
+                    elements: &quads,
+                    regions: &regions,
+                    displacement: &displacement,
+                    displacement_label: &label,
+                    ..Default::default()
+                },
+            )
+        })?);
     }
     Ok(written)
 }
 
 /// The figures of one simulated case: contact forces and wheel velocities against time, and
 /// the spectrograms of the axial and radial wheel velocity at point 0 (the paper's Fig. 2).
-pub fn simulation(dir: &Path, label: &str, sim: &Simulation) -> Result<Vec<PathBuf>> {
+/// The files go into the folder `label` of the set.
+pub fn simulation(set: &mut ResultSet, label: &str, sim: &Simulation) -> Result<Vec<String>> {
     let t: Vec<f64> = sim.samples.iter().map(|s| s.time_s).collect();
     let per_contact = |f: &dyn Fn(&squeal_time::ContactSample) -> f64| -> Vec<Vec<f64>> {
         (0..sim.contacts.len())
@@ -349,36 +396,39 @@ pub fn simulation(dir: &Path, label: &str, sim: &Simulation) -> Result<Vec<PathB
             lateral_velocity_m_s: &velocity[k],
         })
         .collect();
-    let mut written = figures::case_time_history(
-        &dir.join("time-history"),
-        &FORMATS,
-        &CaseHistory {
-            label,
-            time_s: &t,
-            contacts: &contacts,
-        },
-    )?;
+    let mut written = figure(set, &format!("{label}/time-history"), |base| {
+        figures::case_time_history(
+            base,
+            &FORMATS,
+            &CaseHistory {
+                label,
+                time_s: &t,
+                contacts: &contacts,
+            },
+        )
+    })?;
     let sg = sim.spectrogram(&SpectrogramParams::default());
     if sg.time_s.len() >= 2 {
         for (component, levels) in [("axial", &sg.axial_db), ("radial", &sg.radial_db)] {
             let flat: Vec<f64> = levels.iter().flatten().copied().collect();
-            written.extend(figures::wheel_spectrogram(
-                &dir.join(format!("spectrogram-{component}")),
-                &FORMATS,
-                &WheelSpectrogram {
-                    label,
-                    component,
-                    time_s: &sg.time_s,
-                    frequency_hz: &sg.frequency_hz,
-                    level_db: &flat,
+            written.extend(figure(
+                set,
+                &format!("{label}/spectrogram-{component}"),
+                |base| {
+                    figures::wheel_spectrogram(
+                        base,
+                        &FORMATS,
+                        &WheelSpectrogram {
+                            label,
+                            component,
+                            time_s: &sg.time_s,
+                            frequency_hz: &sg.frequency_hz,
+                            level_db: &flat,
+                        },
+                    )
                 },
             )?);
         }
     }
     Ok(written)
-}
-
-fn stem(p: &Path) -> String {
-    p.file_stem()
-        .map_or_else(|| "wheel".to_owned(), |s| s.to_string_lossy().into_owned())
 }

@@ -98,11 +98,6 @@ impl ResultSet {
         }
     }
 
-    /// The folder the files land in.
-    pub fn dir(&self) -> &Path {
-        &self.dir
-    }
-
     /// The provenance object this set records.
     pub fn provenance(&self) -> &Value {
         &self.provenance
@@ -128,6 +123,27 @@ impl ResultSet {
             None => self.files.push(entry),
         }
         Ok(())
+    }
+
+    /// A staging base path for a file that another library writes itself (a figure, written
+    /// by `squeal_figures` to `<base>.<ext>`): `.<name>.squeal-stage` beside `rel`, its files
+    /// `<base>.<ext>` for each of `extensions` journalled so that a killed run's leftovers
+    /// are removed by the next. The caller reads them back and [`write`](Self::write)s them.
+    pub fn stage(&mut self, rel: &str, extensions: &[&str]) -> Result<PathBuf> {
+        let target = self.path_of(rel)?;
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        let (folder, name) = match rel.rsplit_once('/') {
+            Some((folder, name)) => (format!("{folder}/"), name),
+            None => (String::new(), rel),
+        };
+        let staged = format!("{folder}.{name}.squeal-stage");
+        for ext in extensions {
+            self.journal(&format!("{staged}.{ext}"))?;
+        }
+        self.path_of(&staged)
     }
 
     /// Writes `value` as pretty JSON (with a final newline), refusing NaN and infinity with
@@ -295,10 +311,8 @@ mod tests {
     use super::*;
 
     fn scratch(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!(
-            "squeal-result-set-{}-{name}",
-            std::process::id()
-        ));
+        let d =
+            std::env::temp_dir().join(format!("squeal-result-set-{}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
         d
     }
@@ -308,8 +322,7 @@ mod tests {
     }
 
     fn read_manifest(dir: &Path) -> Value {
-        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap())
-            .unwrap()
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap()
     }
 
     #[test]
@@ -379,7 +392,10 @@ mod tests {
         assert!(e.contains("--force") && e.contains("notes.txt"), "{e}");
         let set = ResultSet::folder(&d, true, provenance()).unwrap();
         set.finish().unwrap();
-        assert!(d.join("notes.txt").exists(), "--force never deletes foreign files");
+        assert!(
+            d.join("notes.txt").exists(),
+            "--force never deletes foreign files"
+        );
     }
 
     #[test]

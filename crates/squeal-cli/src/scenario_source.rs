@@ -1,7 +1,7 @@
 //! Where a scenario comes from: a file, standard input, or the built-in 18 m curve.
 
 use crate::input;
-use anyhow::Context;
+use crate::result_set::{MANIFEST_SCHEMA, ResultSet};
 use anyhow::Result;
 use squeal_loop::scenario::{ModalModelSpec, Scenario, ScenarioFile};
 use std::path::{Path, PathBuf};
@@ -12,18 +12,32 @@ pub struct Input {
     /// Scenario file (`-` reads standard input). Without it: the built-in 18 m curve, inner
     /// leading wheel.
     pub scenario: Option<String>,
-    /// Output folder (created if needed).
+    /// Output folder (created if needed). An earlier result set in it (its manifest.json)
+    /// is removed first; a non-empty folder without one is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
+    /// Write into a non-empty output folder that holds no squeal result set (its other
+    /// files are kept, never deleted).
+    #[arg(long)]
+    pub force: bool,
 }
 
 impl Input {
-    /// Loads the scenario (with overrides) and creates the output folder.
-    pub fn open(&self, seed: Option<u64>, cases: Option<usize>) -> Result<Source> {
+    /// Loads the scenario (with overrides) and opens the output folder as a result set.
+    pub fn open(&self, seed: Option<u64>, cases: Option<usize>) -> Result<(Source, ResultSet)> {
         let source = load(self.scenario.as_deref(), seed, cases)?;
-        std::fs::create_dir_all(&self.out)
-            .with_context(|| format!("creating {}", self.out.display()))?;
-        Ok(source)
+        let set = self.results(&source)?;
+        Ok((source, set))
+    }
+
+    /// The output folder as a result set recording `source`'s provenance (an earlier set in
+    /// it removed, a foreign folder refused unless --force).
+    pub fn results(&self, source: &Source) -> Result<ResultSet> {
+        ResultSet::folder(
+            &self.out,
+            self.force,
+            source.record(MANIFEST_SCHEMA, serde_json::json!({})),
+        )
     }
 }
 

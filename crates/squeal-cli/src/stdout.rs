@@ -3,6 +3,8 @@
 //! `print!` panics when the write fails (`squeal sweep | head -0`, `> /dev/full`). Tables
 //! and JSON go through [`emit`] instead: a closed reader ends the program quietly with the
 //! status a shell reports for SIGPIPE (141), any other failure is an ordinary one-line error.
+//! Notes for people on standard error go through [`note!`]: when nobody reads them any more
+//! (`2>&1 | head -1`) they are dropped instead of crashing the run.
 
 use anyhow::{Context, Result};
 use std::io::Write as _;
@@ -30,3 +32,17 @@ pub fn emit(text: &str) -> Result<()> {
         other => other.context("writing to standard output"),
     }
 }
+
+/// Writes one line to standard error; a failure is ignored (no reader, nothing to tell).
+pub fn note_line(text: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{text}");
+}
+
+/// `eprintln!` that cannot panic: formats its arguments and calls [`note_line`].
+macro_rules! note {
+    ($($arg:tt)*) => {
+        $crate::stdout::note_line(&format!($($arg)*))
+    };
+}
+pub(crate) use note;

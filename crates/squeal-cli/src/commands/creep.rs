@@ -1,6 +1,6 @@
 //! `squeal creep [FILE]`: one contact, JSON in, JSON (or a table) out.
 
-use crate::{input, provenance};
+use crate::{finite, input, provenance, stdout};
 use anyhow::Result;
 use contact_fastsim::Linearisation;
 use serde_json::json;
@@ -39,10 +39,12 @@ pub fn run(args: &Args) -> Result<()> {
         provenance::sha256_hex(text.as_bytes()),
     );
     match args.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&out)?),
-        Format::Table => print!("{}", table(&spec, &lin, problem.normal_force_n)),
+        Format::Json => {
+            finite::check_json(&out).map_err(anyhow::Error::msg)?;
+            stdout::emit(&(serde_json::to_string_pretty(&out)? + "\n"))
+        }
+        Format::Table => stdout::emit(&table(&spec, &lin, problem.normal_force_n)),
     }
-    Ok(())
 }
 
 fn result_json(

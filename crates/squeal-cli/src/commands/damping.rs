@@ -2,8 +2,8 @@
 //! mode before and after damping multipliers, given (`--mode HZ:FACTOR`) or searched for
 //! (`--search --target 0.1`).
 
-use crate::{progress, scenario_source};
-use anyhow::{Context, Result, bail};
+use crate::{progress, scenario_source, stdout};
+use anyhow::{Result, bail};
 use serde_json::json;
 use squeal_loop::scenario::DampingMultiplier;
 use squeal_loop::{
@@ -61,7 +61,7 @@ pub fn run(args: &Args) -> Result<()> {
             args.target
         );
     }
-    let source = args.input.open(args.draws.seed, args.draws.cases)?;
+    let (source, mut set) = args.input.open(args.draws.seed, args.draws.cases)?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;
     let bar = progress::bar(0, "cases (all runs)");
@@ -82,7 +82,6 @@ pub fn run(args: &Args) -> Result<()> {
         apply_multipliers(scenario, cases, &args.modes, args.draws.threads, &tick)?
     };
     bar.finish_and_clear();
-    print!("{}", table(&outcome, args.target));
     let report = source.record(
         "squeal-damping/1",
         json!({
@@ -96,13 +95,13 @@ pub fn run(args: &Args) -> Result<()> {
         "monte_carlo_runs": outcome.runs,
         }),
     );
-    let path = args.input.out.join("damping.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&report)? + "\n")
-        .with_context(|| format!("writing {}", path.display()))?;
-    eprintln!(
+    set.write_json("damping.json", &report)?;
+    set.finish()?;
+    stdout::emit(&table(&outcome, args.target))?;
+    stdout::note!(
         "{} Monte-Carlo runs of {cases} cases; written {}",
         outcome.runs,
-        path.display()
+        args.input.out.join("damping.json").display()
     );
     Ok(())
 }

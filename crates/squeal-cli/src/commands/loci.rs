@@ -1,7 +1,7 @@
 //! `squeal loci [SCENARIO] --case N --out DIR`: the eigenvalue loci of one case's open loop,
 //! the analyst's view of an instability (a locus crossing the real axis beyond +1).
 
-use crate::{plots, progress, scenario_source};
+use crate::{plots, progress, scenario_source, stdout};
 use anyhow::{Result, bail};
 use serde_json::json;
 use squeal_loop::{Study, analyse, loci};
@@ -29,7 +29,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(None, None)?;
+    let (source, mut set) = args.input.open(None, None)?;
     let s = &source.scenario;
     let (lo, hi) = (
         args.min_hz.unwrap_or(s.file.frequency_hz.min),
@@ -70,7 +70,7 @@ pub fn run(args: &Args) -> Result<()> {
             let _ = writeln!(csv, "{f},{j},{},{}", l.re, l.im);
         }
     }
-    std::fs::write(args.input.out.join("loci.csv"), csv)?;
+    set.write_csv("loci.csv", &csv)?;
     let crossings: Vec<_> = analysis
         .unstable
         .iter()
@@ -85,26 +85,27 @@ pub fn run(args: &Args) -> Result<()> {
         "crossings": crossings,
         }),
     );
-    std::fs::write(
-        args.input.out.join("loci.json"),
-        serde_json::to_string_pretty(&meta)? + "\n",
-    )?;
+    set.write_json("loci.json", &meta)?;
     let title = format!(
         "{}, {}",
         s.file.name,
         args.case
             .map_or("nominal case".to_owned(), |c| format!("case {c}"))
     );
-    plots::loci(&args.input.out, &title, &samples, &analysis.unstable)?;
+    plots::loci(&mut set, &title, &samples, &analysis.unstable)?;
+    set.finish()?;
+    let mut table = String::new();
     for u in &analysis.unstable {
-        println!(
+        let _ = writeln!(
+            table,
             "crossing at {:.2} Hz, Re lambda {:.3}, mode {:?} Hz",
             u.frequency_hz,
             u.re_lambda,
             u.mode.map(|m| m.frequency_hz)
         );
     }
-    eprintln!(
+    stdout::emit(&table)?;
+    stdout::note!(
         "{} frequencies; written {}",
         samples.len(),
         args.input.out.join("loci.csv").display()

@@ -1,13 +1,12 @@
 //! `squeal mobility [SCENARIO] --out DIR`: wheel, rail, contact and total mobilities of the
 //! nominal case (every distribution at its mean) against frequency.
 
-use crate::{plots, progress, scenario_source};
-use anyhow::{Context, Result};
+use crate::{plots, progress, scenario_source, stdout};
+use anyhow::Result;
 use num_complex::Complex64 as C;
 use squeal_frames::{LOOP_DOF_NAMES, POINT_DOF_NAMES};
 use squeal_loop::Study;
 use std::fmt::Write as _;
-use std::io::Write as _;
 use wheel_modal::PointMobility;
 
 /// Arguments of `squeal mobility`.
@@ -23,7 +22,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(None, None)?;
+    let (source, mut set) = args.input.open(None, None)?;
     let scenario = &source.scenario;
     let study = Study::new(scenario)?;
     let (input, _) = scenario.nominal()?;
@@ -38,11 +37,7 @@ pub fn run(args: &Args) -> Result<()> {
         .flat_map(|a| LOOP_DOF_NAMES[4 * a.index..4 * a.index + 4].iter().copied())
         .collect();
 
-    let path = args.input.out.join("mobility.csv");
-    let file =
-        std::fs::File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-    let mut out = std::io::BufWriter::new(file);
-    writeln!(out, "frequency_hz,part,row,col,re,im")?;
+    let mut text = String::from("frequency_hz,part,row,col,re,im\n");
     let bar = progress::bar(grid.len() as u64, "frequencies");
     let (mut wheels, mut rails, mut rail_refs) = (Vec::new(), Vec::new(), Vec::new());
     for &f in &grid {
@@ -52,7 +47,6 @@ pub fn run(args: &Args) -> Result<()> {
         let [wheel, rail, contact] = parts;
         wheels.push(wheel);
         rails.push(rail);
-        let mut text = String::new();
         for (part, m) in [
             ("wheel", &wheel),
             ("rail", &rail),
@@ -86,11 +80,10 @@ pub fn run(args: &Args) -> Result<()> {
                 }
             }
         }
-        out.write_all(text.as_bytes())?;
         bar.inc(1);
     }
     bar.finish_and_clear();
-    out.flush()?;
+    set.write_csv("mobility.csv", &text)?;
     // Provenance beside the CSV (a comment line would break CSV readers).
     let meta = source.record(
         "squeal-mobility/1",
@@ -111,16 +104,14 @@ pub fn run(args: &Args) -> Result<()> {
         "frequencies": grid.len(),
         }),
     );
-    std::fs::write(
-        args.input.out.join("mobility.json"),
-        serde_json::to_string_pretty(&meta)? + "\n",
-    )?;
+    set.write_json("mobility.json", &meta)?;
     let rail_ref = study.rail().map(|_| rail_refs.as_slice());
-    plots::mobility(&args.input.out, &grid, &names, &wheels, &rails, rail_ref)?;
-    eprintln!(
+    plots::mobility(&mut set, &grid, &names, &wheels, &rails, rail_ref)?;
+    set.finish()?;
+    stdout::note!(
         "{} frequencies, {dofs} contact DOFs; written {} and figures",
         grid.len(),
-        path.display()
+        args.input.out.join("mobility.csv").display()
     );
     Ok(())
 }

@@ -1,5 +1,6 @@
 //! `squeal schema`: the JSON Schema of the scenario format (or of `squeal creep`'s input).
 
+use crate::stdout;
 use anyhow::Result;
 use squeal_loop::scenario::{CreepInput, ScenarioFile};
 
@@ -23,6 +24,5 @@ pub fn run(args: &Args) -> Result<()> {
         Which::Scenario => schemars::schema_for!(ScenarioFile),
         Which::Creep => schemars::schema_for!(CreepInput),
     };
-    println!("{}", serde_json::to_string_pretty(&schema)?);
-    Ok(())
+    stdout::emit(&(serde_json::to_string_pretty(&schema)? + "\n"))
 }

@@ -10,7 +10,8 @@
 //! tone of each, its amplitude and level, and the tones grouped over the cases. Every JSON
 //! file records the scenario, its SHA-256, the program version and the seed.
 
-use crate::{plots, progress, scenario_source};
+use crate::result_set::ResultSet;
+use crate::{plots, progress, scenario_source, stdout};
 use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
 use squeal_loop::{Study, analyse};
@@ -19,8 +20,7 @@ use squeal_time::{
     SpectrogramParams, TimeDomain, write_spectra_csv,
 };
 use std::fmt::Write as _;
-use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `squeal simulate`.
 #[derive(clap::Args)]
@@ -141,9 +141,11 @@ fn seed(args: &Args) -> Result<Option<u64>> {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(seed(args)?, None)?;
+    let source = scenario_source::load(args.input.scenario.as_deref(), seed(args)?, None)?;
     let scenario = &source.scenario;
+    // The sweep folder is read before the output folder is opened (they may be one).
     let cases = selected_cases(args, &source)?;
+    let mut set = args.input.results(&source)?;
     let f = scenario.file.frequency_hz;
     let study = Study::new(scenario)?;
     let params = SimulationParams {
@@ -185,10 +187,9 @@ pub fn run(args: &Args) -> Result<()> {
             .simulate(&model, &mut |done, _| bar.set_position(base + done as u64))
             .with_context(|| format!("{label}: simulating"))?;
         let report = sim.report(&analysis.unstable, &report_params)?;
-        let dir = args.input.out.join(&label);
-        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
         write_case(
-            &dir,
+            &mut set,
+            &label,
             &source,
             *case,
             &drawn,
@@ -198,7 +199,7 @@ pub fn run(args: &Args) -> Result<()> {
             &report_params,
         )?;
         if !args.no_figures {
-            plots::simulation(&dir, &label, &sim)?;
+            plots::simulation(&mut set, &label, &sim)?;
         }
         rows.push((*case, report));
     }
@@ -214,15 +215,13 @@ pub fn run(args: &Args) -> Result<()> {
             "tones": tones(&rows),
         }),
     );
-    write(
-        &args.input.out.join("summary.json"),
-        &(serde_json::to_string_pretty(&summary)? + "\n"),
-    )?;
-    write(&args.input.out.join("cases.csv"), &cases_csv(&rows))?;
+    set.write_json("summary.json", &summary)?;
+    set.write_csv("cases.csv", &cases_csv(&rows))?;
+    set.finish()?;
     for (c, r) in &rows {
         let label = c.map_or("nominal".to_owned(), |c| format!("case {c}"));
         match &r.dominant_tone {
-            Some(t) => eprintln!(
+            Some(t) => stdout::note!(
                 "{label}: {:.0} Hz{}, {:.3} m/s axial, {:.3} m/s radial, {:.1} dB(A) at {} m; {} of {} predicted frequencies grew",
                 t.frequency_hz,
                 if t.limit_cycle {
@@ -239,26 +238,30 @@ pub fn run(args: &Args) -> Result<()> {
                 r.crossings.iter().filter(|x| x.grew).count(),
                 r.crossings.len()
             ),
-            None => eprintln!("{label}: no vibration"),
+            None => stdout::note!("{label}: no vibration"),
         }
     }
-    eprintln!("results in {}", args.input.out.display());
+    stdout::note!("results in {}", args.input.out.display());
     Ok(())
 }
 
-fn write(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+/// Writes the CSV text that `write` produces to `rel` of the set.
+fn write_csv(
+    set: &mut ResultSet,
+    rel: &str,
+    write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>,
+) -> Result<()> {
+    let mut bytes = Vec::new();
+    write(&mut bytes).with_context(|| format!("formatting {rel}"))?;
+    let text = String::from_utf8(bytes).with_context(|| format!("{rel}: not UTF-8 text"))?;
+    set.write_csv(rel, &text)
 }
 
-fn create(path: &Path) -> Result<std::io::BufWriter<std::fs::File>> {
-    let f = std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
-    Ok(std::io::BufWriter::new(f))
-}
-
-/// The files of one case.
+/// The files of one case, in the folder `label` of the set.
 #[allow(clippy::too_many_arguments)]
 fn write_case(
-    dir: &Path,
+    set: &mut ResultSet,
+    label: &str,
     source: &scenario_source::Source,
     case: Option<usize>,
     drawn: &[(String, f64)],
@@ -268,25 +271,25 @@ fn write_case(
     report_params: &ReportParams,
 ) -> Result<()> {
     let f_max = report_params.band_hz[1];
-    let mut w = create(&dir.join("time_history.csv"))?;
-    sim.write_time_history_csv(&mut w)?;
-    w.flush()?;
+    write_csv(set, &format!("{label}/time_history.csv"), |w| {
+        sim.write_time_history_csv(w)
+    })?;
     let (t0, t1) = sim.analysis_window();
     let (axial, radial) = sim.spectra(t0, t1);
-    let mut w = create(&dir.join("spectrum.csv"))?;
-    write_spectra_csv(&mut w, &axial, &radial, 1.25 * f_max)?;
-    w.flush()?;
+    write_csv(set, &format!("{label}/spectrum.csv"), |w| {
+        write_spectra_csv(w, &axial, &radial, 1.25 * f_max)
+    })?;
     let sg = sim.spectrogram(&SpectrogramParams {
         max_frequency_hz: 1.25 * f_max,
         ..SpectrogramParams::default()
     });
-    let mut w = create(&dir.join("spectrogram.csv"))?;
-    sg.write_csv(&mut w)?;
-    w.flush()?;
+    write_csv(set, &format!("{label}/spectrogram.csv"), |w| {
+        sg.write_csv(w)
+    })?;
     let sound = sim.sound(&report_params.radiation)?;
-    let mut w = create(&dir.join("sound.csv"))?;
-    sound.write_csv(&mut w, 1.25 * f_max)?;
-    w.flush()?;
+    write_csv(set, &format!("{label}/sound.csv"), |w| {
+        sound.write_csv(w, 1.25 * f_max)
+    })?;
     let body = json!({
         "case": case.map_or(json!("nominal"), |c| json!(c)),
         "drawn": drawn.iter().map(|(p, v)| json!({ "path": p, "value": v })).collect::<Vec<_>>(),
@@ -300,9 +303,9 @@ fn write_case(
         },
         "report": report,
     });
-    write(
-        &dir.join("summary.json"),
-        &(serde_json::to_string_pretty(&source.record("squeal-simulate-case/1", body))? + "\n"),
+    set.write_json(
+        &format!("{label}/summary.json"),
+        &source.record("squeal-simulate-case/1", body),
     )
 }
 

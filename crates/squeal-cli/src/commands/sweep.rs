@@ -1,7 +1,7 @@
 //! `squeal sweep [SCENARIO] --out DIR`: the Monte Carlo of a scenario (the main job).
 
-use crate::{plots, progress, scenario_source};
-use anyhow::{Context, Result};
+use crate::{plots, progress, scenario_source, stdout};
+use anyhow::Result;
 use serde_json::{Value, json};
 use squeal_loop::{CaseRecord, Study, band_occurrence, mode_occurrence, tone_occurrence};
 use std::fmt::Write as _;
@@ -28,7 +28,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(args.draws.seed, args.draws.cases)?;
+    let (source, mut set) = args.input.open(args.draws.seed, args.draws.cases)?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;
     let start = Instant::now();
@@ -52,22 +52,16 @@ pub fn run(args: &Args) -> Result<()> {
             "occurrence": tones.iter().map(|t| json!({ "tone_hz": t.tone_hz, "cases": t.cases, "fraction": t.fraction })).collect::<Vec<_>>(),
         });
     }
-    write(
-        &args.input.out.join("summary.json"),
-        &(serde_json::to_string_pretty(&summary)? + "\n"),
-    )?;
-    write(
-        &args.input.out.join("unstable.csv"),
-        &unstable_csv(&records),
-    )?;
-    write(&args.input.out.join("cases.csv"), &cases_csv(&records))?;
+    set.write_json("summary.json", &summary)?;
+    set.write_csv("unstable.csv", &unstable_csv(&records))?;
+    set.write_csv("cases.csv", &cases_csv(&records))?;
     if !args.no_figures {
         let (input, _) = scenario.nominal()?;
         let model = study.model(&input)?;
         let band = scenario.file.frequency_hz;
         let grid = squeal_loop::frequency_grid(band.min, band.max, 800, scenario.wheel.modes());
         plots::sweep(
-            &args.input.out,
+            &mut set,
             &scenario.file.name,
             &records,
             &model,
@@ -75,9 +69,10 @@ pub fn run(args: &Args) -> Result<()> {
             &args.tones,
         )?;
     }
+    set.finish()?;
     let with_squeal = summary["cases_with_squeal"].as_u64().unwrap_or(0);
-    print!("{}", mode_table(&summary));
-    eprintln!(
+    stdout::emit(&mode_table(&summary))?;
+    stdout::note!(
         "{}: {cases} cases, {with_squeal} with possible squeal ({:.0} %), {} unstable frequencies, {:.2} s; results in {}",
         scenario.file.name,
         100.0 * with_squeal as f64 / cases as f64,
@@ -86,10 +81,6 @@ pub fn run(args: &Args) -> Result<()> {
         args.input.out.display()
     );
     Ok(())
-}
-
-fn write(path: &std::path::Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
 }
 
 /// Occurrence per wheel mode (and near given tones), for people.

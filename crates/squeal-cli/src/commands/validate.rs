@@ -1,8 +1,9 @@
 //! `squeal validate SCENARIO`: checks a scenario without running it.
 
-use crate::scenario_source;
+use crate::{scenario_source, stdout};
 use anyhow::Result;
 use squeal_loop::Study;
+use std::fmt::Write as _;
 
 /// Arguments of `squeal validate`.
 #[derive(clap::Args)]
@@ -19,21 +20,25 @@ pub fn run(args: &Args) -> Result<()> {
     let study = Study::new(s)?;
     let (input, _) = s.nominal()?;
     let model = study.model(&input)?;
-    println!("{}: valid ({})", s.file.name, source.origin);
-    println!(
+    let mut t = String::new();
+    let _ = writeln!(t, "{}: valid ({})", s.file.name, source.origin);
+    let _ = writeln!(
+        t,
         "  cases {}, seed {}, {} to {} Hz",
         s.file.cases, s.file.seed, s.file.frequency_hz.min, s.file.frequency_hz.max
     );
-    println!(
+    let _ = writeln!(
+        t,
         "  wheel: {} ({} modes)",
         s.wheel.name(),
         s.wheel.modes().len()
     );
-    println!("  track: {}", serde_json::to_string(&s.track)?);
+    let _ = writeln!(t, "  track: {}", serde_json::to_string(&s.track)?);
     for a in model.active() {
         let c = &input.contacts[a.index];
         let st = &a.linearisation.state;
-        println!(
+        let _ = writeln!(
+            t,
             "  contact {} (nominal): N0 {:.0} N, semi-axes {:.2} x {:.2} mm, k_H {:.3e} N/m, mu {:.3}",
             c.name,
             c.normal_force_n,
@@ -44,10 +49,11 @@ pub fn run(args: &Args) -> Result<()> {
         );
     }
     for &k in model.dropped() {
-        println!(
+        let _ = writeln!(
+            t,
             "  contact {} drops out of the nominal case (load below threshold)",
             input.contacts[k].name
         );
     }
-    Ok(())
+    stdout::emit(&t)
 }

@@ -1,8 +1,10 @@
 //! `squeal wheel-fe SECTION.json --out wheel.json`: the axisymmetric FE model of a wheel
 //! cross-section, written as a `squeal-wheel-modal/1` model.
 
-use crate::{input, plots, progress};
+use crate::result_set::{MANIFEST_SCHEMA, ResultSet};
+use crate::{input, plots, progress, provenance, stdout};
 use anyhow::{Context, Result};
+use std::fmt::Write as _;
 use std::path::PathBuf;
 use wheel_fe::{Params, Progress, Section, solve_section};
 
@@ -11,9 +13,13 @@ use wheel_fe::{Params, Progress, Section, solve_section};
 pub struct Args {
     /// Cross-section file (`squeal-wheel-section/1`; `-` reads standard input).
     section: String,
-    /// The modal model to write.
+    /// The modal model to write; the figures and `<stem>.manifest.json` go beside it. An
+    /// existing file that no earlier run's manifest lists is refused unless --force.
     #[arg(long)]
     out: PathBuf,
+    /// Overwrite `--out` even though no earlier run of wheel-fe wrote it.
+    #[arg(long)]
+    force: bool,
     /// Highest natural frequency kept, Hz (overrides the section file's).
     #[arg(long)]
     max_hz: Option<f64>,
@@ -29,6 +35,32 @@ pub fn run(args: &Args) -> Result<()> {
         }
         section.max_hz = f;
     }
+    let name = args
+        .out
+        .file_name()
+        .and_then(|n| n.to_str())
+        .with_context(|| format!("--out {}: not a file name", args.out.display()))?;
+    let stem = args
+        .out
+        .file_stem()
+        .and_then(|n| n.to_str())
+        .unwrap_or(name);
+    let origin = if args.section == "-" {
+        "standard input"
+    } else {
+        &args.section
+    };
+    let mut set = ResultSet::beside(
+        &args.out,
+        args.force,
+        serde_json::json!({
+            "schema": MANIFEST_SCHEMA,
+            "section": section.name,
+            "section_file": origin,
+            "section_sha256": provenance::sha256_hex(text.as_bytes()),
+            "version": provenance::VERSION,
+        }),
+    )?;
     let bar = progress::bar(0, "harmonics");
     let result = solve_section(&section, &Params::default(), &mut |p: &Progress| {
         bar.set_length(p.total as u64);
@@ -36,18 +68,14 @@ pub fn run(args: &Args) -> Result<()> {
     })?;
     bar.finish_and_clear();
     let model = result.wheel_model()?;
-    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    model
-        .write_to_path(&args.out)
-        .with_context(|| format!("writing {}", args.out.display()))?;
-    println!(
-        "{:>9}  {:>3}  {:<16} {:>7}  {:>9}",
+    set.write_json(name, &model.to_json_value())?;
+    let mut table = format!(
+        "{:>9}  {:>3}  {:<16} {:>7}  {:>9}\n",
         "f (Hz)", "n", "family", "circles", "damping"
     );
     for m in result.modes.iter().filter(|m| !m.rigid_body) {
-        println!(
+        let _ = writeln!(
+            table,
             "{:>9.1}  {:>3}  {:<16} {:>7}  {:>9.2e}",
             m.frequency_hz,
             m.nodal_diameters,
@@ -70,8 +98,10 @@ pub fn run(args: &Args) -> Result<()> {
         .filter(|&i| !result.modes[i].rigid_body && in_plane(&result.modes[i]))
         .take(6)
         .collect();
-    let figures = plots::wheel_fe(&args.out, &result, &shown)?;
-    eprintln!(
+    let figures = plots::wheel_fe(&mut set, stem, &result, &shown)?;
+    set.finish()?;
+    stdout::emit(&table)?;
+    stdout::note!(
         "{} modes written to {}; {} figure files beside it",
         model.modes().len(),
         args.out.display(),
