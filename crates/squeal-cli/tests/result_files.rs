@@ -16,10 +16,7 @@ fn squeal(args: &[&str]) -> Output {
 }
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "squeal-result-files-{}-{name}",
-        std::process::id()
-    ));
+    let d = std::env::temp_dir().join(format!("squeal-result-files-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -64,10 +61,15 @@ fn files(dir: &Path) -> Vec<String> {
 /// SHA-256 (computed here from the bytes on disk); returns it.
 fn complete_manifest(dir: &Path) -> Value {
     let m: Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(m["schema"], "squeal-manifest/1");
-    for key in ["scenario", "scenario_sha256", "version", "seed", "command_line"] {
+    for key in [
+        "scenario",
+        "scenario_sha256",
+        "version",
+        "seed",
+        "command_line",
+    ] {
         assert!(m.get(key).is_some(), "manifest lacks {key}");
     }
     let mut listed: Vec<String> = Vec::new();
@@ -84,7 +86,11 @@ fn complete_manifest(dir: &Path) -> Value {
     }
     listed.push("manifest.json".to_owned());
     listed.sort();
-    assert_eq!(listed, files(dir), "the folder holds exactly the listed files");
+    assert_eq!(
+        listed,
+        files(dir),
+        "the folder holds exactly the listed files"
+    );
     m
 }
 
@@ -132,8 +138,7 @@ fn a_rerun_replaces_the_earlier_set_and_leaves_nothing_stale() {
     ok(&o);
     let m = complete_manifest(&out);
     let summary: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(m["scenario_sha256"], summary["scenario_sha256"]);
     // The figures carry the same provenance.
     let svg = std::fs::read_to_string(out.join("occurrence.svg")).unwrap();
@@ -185,7 +190,10 @@ fn a_foreign_folder_is_refused_unless_forced() {
     let o = Command::new(SQUEAL).args(args).arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("--force") && err.contains("notes.txt"), "{err}");
+    assert!(
+        err.contains("--force") && err.contains("notes.txt"),
+        "{err}"
+    );
     assert_eq!(files(&out), ["notes.txt"], "nothing written when refused");
     let o = Command::new(SQUEAL)
         .args(args)
@@ -194,7 +202,10 @@ fn a_foreign_folder_is_refused_unless_forced() {
         .output()
         .unwrap();
     ok(&o);
-    assert_eq!(std::fs::read_to_string(out.join("notes.txt")).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
     assert!(out.join("manifest.json").exists());
 
     // wheel-fe does not overwrite a model file it did not write, and refuses before solving.
@@ -209,9 +220,15 @@ fn a_foreign_folder_is_refused_unless_forced() {
     ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("--force") && err.contains("wheel.json"), "{err}");
+    assert!(
+        err.contains("--force") && err.contains("wheel.json"),
+        "{err}"
+    );
     assert_eq!(std::fs::read_to_string(&model).unwrap(), "{}");
-    assert!(start.elapsed() < Duration::from_secs(2), "refused only after solving");
+    assert!(
+        start.elapsed() < Duration::from_secs(2),
+        "refused only after solving"
+    );
 }
 
 #[test]
@@ -237,7 +254,10 @@ fn a_run_killed_while_writing_leaves_no_manifest() {
     }
     child.kill().unwrap();
     child.wait().unwrap();
-    assert!(!out.join("manifest.json").exists(), "a killed run left a manifest");
+    assert!(
+        !out.join("manifest.json").exists(),
+        "a killed run left a manifest"
+    );
     // The next run cleans the broken set without --force and leaves a complete one.
     ok(&squeal(&[
         "sweep",
