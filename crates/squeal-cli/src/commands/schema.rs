@@ -1,6 +1,7 @@
 //! `squeal schema [FORMAT]`: the JSON Schema of the scenario format, of `squeal creep`'s
 //! input, or of a result file.
 
+use crate::stdout;
 use anyhow::Result;
 use squeal_loop::scenario::{CreepInput, ScenarioFile};
 use squeal_loop::{DampingReport, StudySummary};
@@ -37,6 +38,5 @@ pub fn run(args: &Args) -> Result<()> {
         Which::Simulate => schemars::schema_for!(SimulateSummary),
         Which::CaseSummary => schemars::schema_for!(CaseSummary),
     };
-    println!("{}", serde_json::to_string_pretty(&schema)?);
-    Ok(())
+    stdout::emit(&(serde_json::to_string_pretty(&schema)? + "\n"))
 }
