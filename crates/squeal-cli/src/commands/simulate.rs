@@ -70,8 +70,8 @@ pub struct Args {
     no_figures: bool,
 }
 
-/// The `squeal sweep` summary of `--from-sweep`, if given.
-fn sweep_summary(args: &Args) -> Result<Option<StudySummary>> {
+/// The `squeal sweep` summary of `--from-sweep`, if given, with its path.
+fn sweep_summary(args: &Args) -> Result<Option<(PathBuf, StudySummary)>> {
     let Some(dir) = &args.from_sweep else {
         return Ok(None);
     };
@@ -80,14 +80,14 @@ fn sweep_summary(args: &Args) -> Result<Option<StudySummary>> {
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let summary =
         StudySummary::from_json(&text).with_context(|| format!("reading {}", path.display()))?;
-    Ok(Some(summary))
+    Ok(Some((path, summary)))
 }
 
 /// Which cases to run: `None` is the nominal case.
 fn selected_cases(
     args: &Args,
     source: &scenario_source::Source,
-    sweep: Option<&StudySummary>,
+    sweep: Option<&(PathBuf, StudySummary)>,
 ) -> Result<Vec<Option<usize>>> {
     if let Some(c) = args.case {
         return Ok(vec![Some(c)]);
@@ -95,10 +95,9 @@ fn selected_cases(
     if !args.cases.is_empty() {
         return Ok(args.cases.iter().map(|&c| Some(c)).collect());
     }
-    let Some(summary) = sweep else {
+    let Some((path, summary)) = sweep else {
         return Ok(vec![None]);
     };
-    let path = sweep_path(args);
     let hash = source.provenance(StudySummary::SCHEMA).scenario_sha256;
     if summary.provenance.scenario_sha256 != hash {
         bail!(
@@ -119,15 +118,9 @@ fn selected_cases(
     Ok(cases.into_iter().map(Some).collect())
 }
 
-fn sweep_path(args: &Args) -> PathBuf {
-    args.from_sweep
-        .as_deref()
-        .map_or_else(PathBuf::new, |d| d.join("summary.json"))
-}
-
 /// The seed: `--seed`, or the sweep's with --from-sweep (the two must agree if both given).
-fn seed(args: &Args, sweep: Option<&StudySummary>) -> Result<Option<u64>> {
-    let Some(summary) = sweep else {
+fn seed(args: &Args, sweep: Option<&(PathBuf, StudySummary)>) -> Result<Option<u64>> {
+    let Some((path, summary)) = sweep else {
         return Ok(args.seed);
     };
     let sweep_seed = summary.provenance.seed;
@@ -135,7 +128,7 @@ fn seed(args: &Args, sweep: Option<&StudySummary>) -> Result<Option<u64>> {
         Some(s) if s != sweep_seed => {
             bail!(
                 "--seed {s} disagrees with the sweep's seed {sweep_seed} ({})",
-                sweep_path(args).display()
+                path.display()
             )
         }
         _ => Ok(Some(sweep_seed)),
