@@ -24,6 +24,25 @@ pub enum ContactError {
         /// What the user can change.
         reason: &'static str,
     },
+    /// A quantity derived from valid inputs is not a finite positive number (an overflow or
+    /// underflow of extreme but finite inputs); `input` names the input behind it.
+    #[error("{input}: makes {quantity} = {value}, not a finite positive number")]
+    Derived {
+        /// The input (as in the file formats) the quantity is made from.
+        input: &'static str,
+        /// The derived quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// An iterative solution did not converge within its cap of steps.
+    #[error("{what} did not converge in {iterations} iterations")]
+    NotConverged {
+        /// What was being solved, and from which input.
+        what: &'static str,
+        /// The cap reached.
+        iterations: usize,
+    },
 }
 
 /// Result alias of this crate.
@@ -44,6 +63,19 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64> {
         Ok(value)
     } else {
         Err(invalid(field, value, "(-inf, inf), finite"))
+    }
+}
+
+/// Checks that a derived quantity is finite and strictly positive, naming its input.
+pub(crate) fn derived(input: &'static str, quantity: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ContactError::Derived {
+            input,
+            quantity,
+            value,
+        })
     }
 }
 

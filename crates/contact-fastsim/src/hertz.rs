@@ -27,7 +27,7 @@
 //! normal problem, smooth quadratic surfaces.
 
 use crate::elliptic::complete_elliptic;
-use crate::error::{ContactError, Result, invalid, positive};
+use crate::error::{ContactError, Result, derived, invalid, positive};
 use crate::material::ContactMaterial;
 use std::f64::consts::PI;
 
@@ -119,6 +119,34 @@ fn curvature_ratio(g: f64) -> (f64, f64, f64) {
     ((k - e) / (e / (g * g) - k), k, e)
 }
 
+/// Most bisection steps of [`axis_ratio_for`]: the bracket [ln ratio², 0] is at most 1382
+/// wide (ratio ≥ 1e-300), and 2^-80 of that is below the spacing of floats near it, so the
+/// bisection stops at float resolution in fewer steps; the cap only guards that argument.
+const MAX_BISECTIONS: usize = 200;
+
+/// The axis ratio g whose curvature ratio is `target` (in (0, 1)): bisection in ln g on the
+/// monotone ratio; the root lies in [ratio², 1] (near Johnson's asymptote g ≈ ratio^(2/3)).
+/// It stops when the bracket is 1e-15 wide or its midpoint is one of its ends (neighbouring
+/// floats: an elongated ellipse, ln g < −8, cannot be resolved to 1e-15).
+fn axis_ratio_for(target: f64) -> Result<f64> {
+    let (mut lo, mut hi) = ((target * target).max(1e-300).ln(), 0.0f64);
+    for _ in 0..MAX_BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if hi - lo <= 1e-15 || mid <= lo || mid >= hi {
+            return Ok(mid.exp());
+        }
+        if curvature_ratio(mid.exp()).0 < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Err(ContactError::NotConverged {
+        what: "Hertz axis ratio (bisection on the curvature ratio of the geometry)",
+        iterations: MAX_BISECTIONS,
+    })
+}
+
 impl HertzShape {
     /// Solves the shape for relative curvatures A, B (1/m) and contact modulus E* (Pa).
     pub fn from_curvatures(a: f64, b: f64, contact_modulus_pa: f64) -> Result<Self> {
@@ -142,19 +170,8 @@ impl HertzShape {
             "(0, inf) Pa",
         )?;
         let target = a.min(b) / a.max(b);
-        // Bisection in log g on the monotone ratio; the root lies in [ratio², 1] (near
-        // Johnson's asymptote g ≈ ratio^(2/3)).
         let g = if target < 1.0 {
-            let (mut lo, mut hi) = ((target * target).max(1e-300).ln(), 0.0f64);
-            while hi - lo > 1e-15 {
-                let mid = 0.5 * (lo + hi);
-                if curvature_ratio(mid.exp()).0 < target {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            (0.5 * (lo + hi)).exp()
+            axis_ratio_for(target)?
         } else {
             1.0
         };
@@ -227,6 +244,16 @@ impl HertzShape {
         let sum = self.curvature_a_per_m + self.curvature_b_per_m;
         let major =
             (3.0 * n * self.elliptic_e / (2.0 * PI * self.contact_modulus_pa * sum * g * g)).cbrt();
+        if !(major.is_finite() && major > 0.0) {
+            // Name the factor that left the floats: the modulus, the curvatures or the load.
+            derived(
+                "material.young_pa",
+                "2π E* in the Hertz semi-axis",
+                2.0 * PI * self.contact_modulus_pa,
+            )?;
+            derived("geometry", "the curvature sum (A + B) g²", sum * g * g)?;
+            derived("normal_force_n", "the Hertz semi-axis", major)?;
+        }
         let minor = g * major;
         let (a, b) = if self.major_along_x {
             (major, minor)
@@ -235,6 +262,7 @@ impl HertzShape {
         };
         let p0 = 3.0 * n / (2.0 * PI * a * b);
         let approach = p0 * minor * self.elliptic_k / self.contact_modulus_pa;
+        derived("normal_force_n", "the Hertz stiffness 3N/(2δ)", 1.5 * n / approach)?;
         Ok(HertzContact {
             normal_force_n: n,
             semi_axis_a_m: a,
@@ -329,5 +357,38 @@ mod tests {
         assert!(e.to_string().contains("transverse plane"), "{e}");
         let e = hertz(&g, &m, -1.0).unwrap_err();
         assert!(e.to_string().contains("transverse") || e.to_string().contains("normal_force_n"));
+    }
+
+    #[test]
+    fn elongated_ellipses_end_at_float_resolution() {
+        // Issue 12: a ratio below e^-8 (wheel rolling radius 1e6 m, rail transverse radius
+        // 1e-300 m) hung the bisection. The axis ratio found must still satisfy its own
+        // equation to the float resolution of ln g (Johnson eq. 4.39–4.41 as implemented).
+        for target in [1e-6, 1e-12, 1e-100, 1e-300] {
+            let start = std::time::Instant::now();
+            let s = HertzShape::from_curvatures(target, 1.0, 1.15e11).unwrap();
+            assert!(start.elapsed().as_secs_f64() < 0.1);
+            let ratio = curvature_ratio(s.axis_ratio).0;
+            let next = curvature_ratio(s.axis_ratio * (1.0 + 1e-9)).0;
+            // The ratio is monotone: the root lies between g and g (1 + 1e-9) or below it by
+            // at most the same relative step.
+            let prev = curvature_ratio(s.axis_ratio * (1.0 - 1e-9)).0;
+            assert!(prev <= target && target <= next, "{target}: {prev} {ratio} {next}");
+        }
+    }
+
+    #[test]
+    fn an_overflowing_contact_modulus_names_young_pa() {
+        // E = 1e308 Pa is a float, but 2π E* is not: the semi-axes would be 0 and a/b NaN.
+        let m = ContactMaterial::same(&crate::ElasticMaterial {
+            young_pa: 1e308,
+            poisson: 0.28,
+        })
+        .unwrap();
+        let e = HertzShape::from_curvatures(1.47, 6.25, m.contact_modulus_pa)
+            .unwrap()
+            .at_load(1.0)
+            .unwrap_err();
+        assert!(e.to_string().starts_with("material.young_pa:"), "{e}");
     }
 }

@@ -5,7 +5,7 @@
 //! dissimilar ones it uses the combined `2/G = 1/G1 + 1/G2` and `ν/G = (ν1/G1 + ν2/G2)/2`
 //! (Kalker, Three-dimensional elastic bodies in rolling contact, 1990, sect. 1.5).
 
-use crate::error::{Result, invalid, positive};
+use crate::error::{Result, derived, invalid, positive};
 
 /// Young's modulus and Poisson's ratio of one body.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,8 +60,12 @@ impl ContactMaterial {
         let g = 2.0 / (1.0 / g1 + 1.0 / g2);
         let nu = 0.5 * g * (wheel.poisson / g1 + rail.poisson / g2);
         Ok(Self {
-            contact_modulus_pa: 1.0 / compliance,
-            shear_modulus_pa: g,
+            contact_modulus_pa: derived(
+                "material.young_pa",
+                "the contact modulus E*",
+                1.0 / compliance,
+            )?,
+            shear_modulus_pa: derived("material.young_pa", "the shear modulus G", g)?,
             poisson: nu,
         })
     }
