@@ -153,8 +153,14 @@ impl HertzShape {
         let reason =
             "the surfaces are more conformal than Hertz allows; check the signs of the radii";
         for (field, value) in [
-            ("geometry (rolling plane)", a),
-            ("geometry (transverse plane)", b),
+            (
+                "geometry.wheel_rolling_radius_m and rail_rolling_radius_m (rolling plane)",
+                a,
+            ),
+            (
+                "geometry.wheel_transverse_radius_m and rail_transverse_radius_m (transverse plane)",
+                b,
+            ),
         ] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(ContactError::NotHertzian {
@@ -262,7 +268,11 @@ impl HertzShape {
         };
         let p0 = 3.0 * n / (2.0 * PI * a * b);
         let approach = p0 * minor * self.elliptic_k / self.contact_modulus_pa;
-        derived("normal_force_n", "the Hertz stiffness 3N/(2δ)", 1.5 * n / approach)?;
+        derived(
+            "normal_force_n",
+            "the Hertz stiffness 3N/(2δ)",
+            1.5 * n / approach,
+        )?;
         Ok(HertzContact {
             normal_force_n: n,
             semi_axis_a_m: a,
@@ -373,7 +383,10 @@ mod tests {
             // The ratio is monotone: the root lies between g and g (1 + 1e-9) or below it by
             // at most the same relative step.
             let prev = curvature_ratio(s.axis_ratio * (1.0 - 1e-9)).0;
-            assert!(prev <= target && target <= next, "{target}: {prev} {ratio} {next}");
+            assert!(
+                prev <= target && target <= next,
+                "{target}: {prev} {ratio} {next}"
+            );
         }
     }
 

@@ -30,13 +30,13 @@ impl Input {
 /// How a command runs the Monte Carlo.
 #[derive(clap::Args)]
 pub struct Draws {
-    /// Number of cases (overrides the scenario's `cases`).
+    /// Number of cases (overrides the scenario's `cases`), 1 to 10 000 000.
     #[arg(long)]
     pub cases: Option<usize>,
     /// Seed (overrides the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Worker threads (default: all cores). Results do not depend on it.
+    /// Worker threads (default: all cores), 1 to 256. Results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
 }

@@ -14,7 +14,7 @@
 
 use crate::error::Result;
 use crate::occurrence::{ModeOccurrence, mode_occurrence};
-use crate::scenario::{DampingMultiplier, Scenario};
+use crate::scenario::{DampingMultiplier, Range, Scenario};
 use crate::study::Study;
 
 /// Knobs of the multiplier search.
@@ -112,6 +112,11 @@ pub fn search_multipliers(
     threads: Option<usize>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<DampingOutcome> {
+    // A factor below 1 would remove damping; beyond the scenario's damping-factor range the
+    // wheel is no longer a lightly damped structure.
+    let most = crate::scenario::ranges::DAMPING_FACTOR.hi;
+    Range::between(1.0, false, most, true, "").check("max_factor", params.max_factor)?;
+    Range::between(0.0, false, 1.0, false, "").check("target", params.target)?;
     let before = occurrence_per_mode(scenario, cases, threads, progress)?;
     let mut runs = 1;
     let mut factors: Vec<DampingMultiplier> = Vec::new();

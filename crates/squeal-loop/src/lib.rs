@@ -74,4 +74,4 @@ pub use occurrence::{
 pub use open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
 };
-pub use study::{CaseRecord, Study};
+pub use study::{CaseRecord, MAX_THREADS, Study};

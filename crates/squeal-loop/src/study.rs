@@ -8,9 +8,13 @@
 use crate::analysis::{CaseAnalysis, analyse};
 use crate::case_model::{CaseInput, CaseModel};
 use crate::error::{Result, invalid};
-use crate::scenario::{Drawn, Scenario};
+use crate::scenario::{Drawn, Range, Scenario};
 use rayon::prelude::*;
 use track_mobility::{RailMobilityTable, TableParams};
+
+/// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
+/// its stack (and the OS refuses a few thousand).
+pub const MAX_THREADS: usize = 256;
 
 /// What one case drew and found.
 #[derive(Debug, Clone)]
@@ -66,6 +70,14 @@ impl<'s> Study<'s> {
         )
     }
 
+    /// Forms the nominal case (every distribution at its mean) and its linearised model:
+    /// what `squeal validate` checks, and what every run checks first, so that a scenario
+    /// whose nominal case cannot even be formed is refused before any work.
+    pub fn check_nominal(&self) -> Result<()> {
+        let (input, _) = self.scenario.nominal()?;
+        self.model(&input).map(|_| ())
+    }
+
     /// Draws and analyses case `index`.
     pub fn run_case(&self, index: usize) -> CaseRecord {
         match self.scenario.case(index) {
@@ -102,19 +114,26 @@ impl<'s> Study<'s> {
         }
     }
 
-    /// Runs cases `0..cases` on `threads` threads (None: all cores), calling `progress`
-    /// after each case. Records are in case order.
+    /// Runs cases `0..cases` on `threads` threads (None: all cores; at most
+    /// [`MAX_THREADS`]), calling `progress` after each case. Records are in case order. The
+    /// nominal case is checked first ([`Study::check_nominal`]); a run in which every case
+    /// fails is an error with the first failure's message.
     pub fn run(
         &self,
         cases: usize,
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        if let Some(t) = threads {
+            Range::between(1.0, true, MAX_THREADS as f64, true, "(whole number)")
+                .check("threads", t as f64)?;
+        }
+        self.check_nominal()?;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads.unwrap_or(0))
             .build()
             .map_err(|e| invalid("threads", e.to_string()))?;
-        Ok(pool.install(|| {
+        let records: Vec<CaseRecord> = pool.install(|| {
             (0..cases)
                 .into_par_iter()
                 .map(|i| {
@@ -123,6 +142,18 @@ impl<'s> Study<'s> {
                     r
                 })
                 .collect()
-        }))
+        });
+        if let Some(Err(first)) = records.first().map(|r| &r.outcome)
+            && records.iter().all(|r| r.outcome.is_err())
+        {
+            return Err(invalid(
+                "cases",
+                format!(
+                    "every one of the {} cases failed; case 0: {first}",
+                    records.len()
+                ),
+            ));
+        }
+        Ok(records)
     }
 }

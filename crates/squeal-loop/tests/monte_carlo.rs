@@ -97,7 +97,7 @@ fn bad_scenarios_are_rejected_naming_the_path_value_and_range() {
     let cases: Vec<(Edit, &str)> = vec![
         (
             Box::new(|s| s["contacts"][0]["normal_force_kn"] = json!(-3)),
-            "contacts[0].normal_force_kn: -3 is outside the allowed range [0, inf) kN",
+            "contacts[0].normal_force_kn: -3 is outside the allowed range [0, 500] kN",
         ),
         (
             Box::new(|s| s["contacts"][1]["normal_force_kn"] = json!({ "U": [6.5, 0] })),

@@ -125,16 +125,22 @@ impl TimeDomain {
             "",
         )?;
         let f = scenario.file.frequency_hz;
+        // An explicit step must give four samples per period of the highest frequency
+        // analysed, so that every tone the loop can predict is resolved (Nyquist needs two).
         let h = match params.time_step_s {
-            Some(h) => check_range("time_step_s", h, 0.0, false, 1e-2, "s")?,
+            Some(h) => check_range("time_step_s", h, 0.0, false, (0.25 / f.max).min(1e-2), "s")?,
             None => 1.0 / (params.samples_per_period * f.max),
         };
         let steps = (params.duration_s / h).round();
         if steps > 1e9 {
+            let (field, value) = match params.time_step_s {
+                Some(h) => ("time_step_s", h),
+                None => ("duration_s", params.duration_s),
+            };
             return Err(invalid(
-                "duration_s",
-                params.duration_s,
-                "at most 1e9 time steps",
+                field,
+                value,
+                "at most 1e9 time steps of the duration",
             ));
         }
         if let Some(w) = params.analysis_window_s {

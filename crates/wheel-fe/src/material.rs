@@ -60,7 +60,7 @@ impl Material {
 
     /// Check the ranges; `field` prefixes the error paths.
     pub fn validate(&self, field: &str) -> Result<()> {
-        check_positive(&format!("{field}.young_pa"), self.young, 1e13)?;
+        // ν first: a rubber's E = 2 G (1 + ν) is made from it, so a bad ν is named as such.
         // ν = 0.5 exactly is incompressible (κ infinite): not representable here.
         if !(self.poisson.is_finite() && self.poisson > -1.0 && self.poisson <= 0.4999) {
             return Err(WheelFeError::OutOfRange {
@@ -69,6 +69,7 @@ impl Material {
                 allowed: "(-1, 0.4999]".into(),
             });
         }
+        check_positive(&format!("{field}.young_pa"), self.young, 1e13)?;
         check_positive(&format!("{field}.density_kg_m3"), self.density, 1e5)?;
         check_range(&format!("{field}.loss_factor"), self.loss_factor, 0.0, 10.0)?;
         Ok(())

@@ -179,6 +179,54 @@ fn bilinear(c: &[[f64; 2]; 4], xi: f64, eta: f64) -> [f64; 2] {
     p
 }
 
+/// Most elements of a mesh: 20 000 nine-node elements are ~80 000 nodes, 240 000 DOFs per
+/// harmonic, a few GB for the factorisation; a wheel section needs a few hundred (0.5 mm
+/// elements already resolve the 5 kHz modes of a 680 mm wheel many times over).
+pub const MAX_ELEMENTS: usize = 20_000;
+
+/// Refuses two blocks whose interiors overlap (a duplicated block doubles mass and stiffness;
+/// a partial overlap leaves a body with its own modes). Convex quadrilaterals are disjoint
+/// up to touching iff an edge normal of one of them separates them (separating axis
+/// theorem, Gottschalk, Lin & Manocha, SIGGRAPH 1996); `gap` is the touching tolerance.
+fn overlap_check(
+    oriented: &[[[f64; 2]; 4]],
+    blocks: &[Block],
+    regions: &[Region],
+    gap: f64,
+) -> Result<()> {
+    let separated = |a: &[[f64; 2]; 4], b: &[[f64; 2]; 4]| {
+        [a, b].iter().any(|poly| {
+            (0..4).any(|e| {
+                let (p, q) = (poly[e], poly[(e + 1) % 4]);
+                let len = dist(p, q);
+                let n = [(q[1] - p[1]) / len, -(q[0] - p[0]) / len];
+                let proj = |c: &[[f64; 2]; 4]| {
+                    c.iter()
+                        .map(|v| v[0] * n[0] + v[1] * n[1])
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                            (lo.min(x), hi.max(x))
+                        })
+                };
+                let ((alo, ahi), (blo, bhi)) = (proj(a), proj(b));
+                ahi <= blo + gap || bhi <= alo + gap
+            })
+        })
+    };
+    for i in 0..oriented.len() {
+        for j in i + 1..oriented.len() {
+            if !separated(&oriented[i], &oriented[j]) {
+                return Err(WheelFeError::Mesh {
+                    message: format!(
+                        "blocks {i} (region `{}`) and {j} (region `{}`) overlap: blocks may only meet along whole edges",
+                        regions[blocks[i].region].name, regions[blocks[j].region].name
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Mesh the blocks. `regions` are stored in the mesh as given.
 pub fn mesh_blocks(blocks: &[Block], regions: &[Region], params: &MeshParams) -> Result<Mesh> {
     if blocks.is_empty() {
@@ -249,6 +297,8 @@ pub fn mesh_blocks(blocks: &[Block], regions: &[Region], params: &MeshParams) ->
         oriented.push(c);
     }
 
+    overlap_check(&oriented, blocks, regions, 1e3 * tol)?;
+
     // Corner points and edge classes.
     let mut corners = PointSet::new(tol);
     let corner_ids: Vec<[usize; 4]> = oriented
@@ -314,6 +364,19 @@ pub fn mesh_blocks(blocks: &[Block], regions: &[Region], params: &MeshParams) ->
             let entry = divisions.entry(root).or_insert(0);
             *entry = (*entry).max(d);
         }
+    }
+
+    let element_count: usize = (0..oriented.len())
+        .map(|bi| divisions[&uf.find(4 * bi)].saturating_mul(divisions[&uf.find(4 * bi + 1)]))
+        .fold(0, usize::saturating_add);
+    if element_count > MAX_ELEMENTS {
+        return Err(WheelFeError::OutOfRange {
+            field: "mesh.element_size_mm".into(),
+            value: params.element_size * 1e3,
+            allowed: format!(
+                "a size giving at most {MAX_ELEMENTS} elements (this one gives {element_count})"
+            ),
+        });
     }
 
     // Nodes and elements.

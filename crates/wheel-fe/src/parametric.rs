@@ -20,7 +20,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, WheelFeError, check_positive, check_range};
+use crate::error::{Result, WheelFeError, check_range};
 use crate::mesh::Block;
 
 /// Dimensions of a resilient tram wheel (mm, degrees), as in a wheel drawing.
@@ -71,7 +71,9 @@ impl ResilientWheelDims {
     /// Check every dimension and their mutual consistency; return the blocks (m) with
     /// region indices into [`REGION_NAMES`].
     pub fn blocks(&self) -> Result<Vec<Block>> {
-        let g = |f: &str, v: f64| check_positive(&format!("geometry.{f}"), v, 5000.0);
+        // Below 0.5 mm a part of a wheel is thinner than any element can follow (and its
+        // neighbours' checks would blame them instead).
+        let g = |f: &str, v: f64| check_range(&format!("geometry.{f}"), v, 0.5, 5000.0);
         let rr = g("rolling_radius_mm", self.rolling_radius_mm)?;
         let w = g("tyre_width_mm", self.tyre_width_mm)?;
         let td = g("tyre_depth_mm", self.tyre_depth_mm)?;

@@ -22,10 +22,10 @@ pub struct Args {
     /// Search for the smallest multipliers that bring every mode below `--target`.
     #[arg(long)]
     search: bool,
-    /// Target occurrence per mode (fraction of cases) for `--search`.
+    /// Target occurrence per mode (fraction of cases) for `--search`, in (0, 1).
     #[arg(long, default_value_t = 0.1)]
     target: f64,
-    /// Largest multiplier `--search` tries.
+    /// Largest multiplier `--search` tries, in (1, 1000].
     #[arg(long, default_value_t = 100.0)]
     max_factor: f64,
     #[command(flatten)]

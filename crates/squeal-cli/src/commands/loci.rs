@@ -2,10 +2,15 @@
 //! the analyst's view of an instability (a locus crossing the real axis beyond +1).
 
 use crate::{plots, progress, scenario_source};
-use anyhow::{Result, bail};
+use anyhow::Result;
 use serde_json::json;
+use squeal_loop::scenario::Range;
 use squeal_loop::{Study, analyse, loci};
 use std::fmt::Write as _;
+
+/// Most grid frequencies: 200 000 samples of six eigenvalues are ~20 MB in memory and
+/// ~10 MB of CSV, the eigenvalues at 1 µs each a fraction of a second.
+const MAX_POINTS: usize = 200_000;
 
 /// Arguments of `squeal loci`.
 #[derive(clap::Args)]
@@ -16,13 +21,14 @@ pub struct Args {
     /// case (every distribution at its mean).
     #[arg(long)]
     case: Option<usize>,
-    /// Lowest frequency, Hz (default: the scenario's).
+    /// Lowest frequency, Hz (default: the scenario's; not below it: the model, its rail
+    /// table included, is built for the scenario's `frequency_hz`).
     #[arg(long)]
     min_hz: Option<f64>,
-    /// Highest frequency, Hz (default: the scenario's).
+    /// Highest frequency, Hz (default: the scenario's; not above it).
     #[arg(long)]
     max_hz: Option<f64>,
-    /// Frequencies on the logarithmic grid.
+    /// Frequencies on the logarithmic grid, 2 to 200 000.
     #[arg(long, default_value_t = 20_000)]
     points: usize,
 }
@@ -35,15 +41,25 @@ pub fn run(args: &Args) -> Result<()> {
         args.min_hz.unwrap_or(s.file.frequency_hz.min),
         args.max_hz.unwrap_or(s.file.frequency_hz.max),
     );
-    if !(lo > 0.0 && hi > lo && hi.is_finite()) {
-        bail!("--min-hz/--max-hz: [{lo}, {hi}] Hz is not a frequency range");
-    }
-    if args.points < 2 {
-        bail!(
-            "--points: {} is outside the allowed range [2, inf)",
-            args.points
-        );
-    }
+    let f = s.file.frequency_hz;
+    Range::between(
+        f.min,
+        true,
+        f.max,
+        false,
+        "Hz (the scenario's frequency_hz)",
+    )
+    .check("--min-hz", lo)?;
+    Range::between(
+        lo,
+        false,
+        f.max,
+        true,
+        "Hz (above --min-hz, within the scenario's frequency_hz)",
+    )
+    .check("--max-hz", hi)?;
+    Range::between(2.0, true, MAX_POINTS as f64, true, "(whole number)")
+        .check("--points", args.points as f64)?;
     let study = Study::new(s)?;
     let (input, _) = match args.case {
         Some(i) => s.case(i)?,

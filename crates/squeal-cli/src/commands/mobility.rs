@@ -6,6 +6,7 @@ use anyhow::{Context, Result};
 use num_complex::Complex64 as C;
 use squeal_frames::{LOOP_DOF_NAMES, POINT_DOF_NAMES};
 use squeal_loop::Study;
+use squeal_loop::scenario::Range;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use wheel_modal::PointMobility;
@@ -16,7 +17,7 @@ pub struct Args {
     #[command(flatten)]
     input: scenario_source::Input,
     /// Frequencies on the logarithmic grid over the scenario's range (each wheel mode's
-    /// half-power band is added on top).
+    /// half-power band is added on top), 2 to 100 000.
     #[arg(long, default_value_t = 400)]
     points: usize,
 }
@@ -25,6 +26,8 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     let source = args.input.open(None, None)?;
     let scenario = &source.scenario;
+    Range::between(2.0, true, 100_000.0, true, "(whole number)")
+        .check("--points", args.points as f64)?;
     let study = Study::new(scenario)?;
     let (input, _) = scenario.nominal()?;
     let model = study.model(&input)?;

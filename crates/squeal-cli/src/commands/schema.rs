@@ -1,7 +1,7 @@
 //! `squeal schema`: the JSON Schema of the scenario format (or of `squeal creep`'s input).
 
 use anyhow::Result;
-use squeal_loop::scenario::{CreepInput, ScenarioFile};
+use squeal_loop::scenario::{creep_schema, scenario_schema};
 
 /// Arguments of `squeal schema`.
 #[derive(clap::Args)]
@@ -20,8 +20,8 @@ enum Which {
 /// Prints the schema.
 pub fn run(args: &Args) -> Result<()> {
     let schema = match args.format {
-        Which::Scenario => schemars::schema_for!(ScenarioFile),
-        Which::Creep => schemars::schema_for!(CreepInput),
+        Which::Scenario => scenario_schema(),
+        Which::Creep => creep_schema(),
     };
     println!("{}", serde_json::to_string_pretty(&schema)?);
     Ok(())

@@ -38,16 +38,17 @@ pub struct Args {
     /// made from the same scenario: the hashes must agree; its seed is used).
     #[arg(long)]
     from_sweep: Option<PathBuf>,
-    /// At most this many cases from --from-sweep (the first, in case order).
+    /// At most this many cases from --from-sweep (the first, in case order), at least 1.
     #[arg(long, default_value_t = 20)]
     max_cases: usize,
     /// Seed (overrides the scenario's; the drawn cases depend on it).
     #[arg(long)]
     seed: Option<u64>,
-    /// Simulated time per case, s.
+    /// Simulated time per case, s, in (0, 1000] and at most 1e9 time steps.
     #[arg(long, default_value_t = 0.5)]
     duration: f64,
-    /// Time step, s (default: 1/(20 f_max) with the scenario's frequency_hz.max).
+    /// Time step, s (default: 1/(20 f_max) with the scenario's frequency_hz.max); at most
+    /// 1/(4 f_max) (and 0.01 s), so that the highest frequency analysed is resolved.
     #[arg(long)]
     time_step: Option<f64>,
     /// Use the loop's linearised contact law (K, H, k_H) instead of Hertz + FASTSIM.
@@ -81,6 +82,9 @@ fn selected_cases(args: &Args, source: &scenario_source::Source) -> Result<Vec<O
     let Some(dir) = &args.from_sweep else {
         return Ok(vec![None]);
     };
+    if args.max_cases == 0 {
+        bail!("--max-cases: 0 is outside the allowed range [1, inf)");
+    }
     let path = dir.join("summary.json");
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
@@ -120,6 +124,9 @@ fn seed(args: &Args) -> Result<Option<u64>> {
     let Some(dir) = &args.from_sweep else {
         return Ok(args.seed);
     };
+    if args.max_cases == 0 {
+        bail!("--max-cases: 0 is outside the allowed range [1, inf)");
+    }
     let path = dir.join("summary.json");
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
@@ -146,6 +153,7 @@ pub fn run(args: &Args) -> Result<()> {
     let cases = selected_cases(args, &source)?;
     let f = scenario.file.frequency_hz;
     let study = Study::new(scenario)?;
+    study.check_nominal()?;
     let params = SimulationParams {
         duration_s: args.duration,
         time_step_s: args.time_step,

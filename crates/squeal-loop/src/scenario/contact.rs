@@ -2,6 +2,7 @@
 //! the file, and their conversion to the SI types of `contact-fastsim`.
 
 use super::param::{Param, Range};
+use super::ranges;
 use super::sampler::Sampler;
 use crate::error::{LoopError, Result, invalid};
 use contact_fastsim::{
@@ -161,18 +162,14 @@ impl MaterialSpec {
         let young = s.value(
             &format!("{path}.young_pa"),
             &self.young_pa,
-            &Range::positive("Pa"),
+            &ranges::YOUNG_PA,
         )?;
-        let nu = s.value(
-            &format!("{path}.poisson"),
-            &self.poisson,
-            &Range::between(0.0, true, 0.5, false, ""),
-        )?;
+        let nu = s.value(&format!("{path}.poisson"), &self.poisson, &ranges::POISSON)?;
         if let Some(rho) = &self.density_kg_m3 {
             s.value(
                 &format!("{path}.density_kg_m3"),
                 rho,
-                &Range::positive("kg/m3"),
+                &ranges::DENSITY_KG_M3,
             )?;
         }
         ContactMaterial::same(&ElasticMaterial {
@@ -190,12 +187,12 @@ impl CreepageSpec {
     /// The creepages.
     pub fn resolve(&self, path: &str, s: &mut impl Sampler) -> Result<Creepage> {
         Ok(Creepage {
-            x: s.value(&format!("{path}.x"), &self.x, &Range::any(""))?,
-            y: s.value(&format!("{path}.y"), &self.y, &Range::any(""))?,
+            x: s.value(&format!("{path}.x"), &self.x, &ranges::CREEPAGE)?,
+            y: s.value(&format!("{path}.y"), &self.y, &ranges::CREEPAGE)?,
             spin_per_m: s.value(
                 &format!("{path}.spin_per_m"),
                 &self.spin_per_m,
-                &Range::any("1/m"),
+                &ranges::SPIN_PER_M,
             )?,
         })
     }
@@ -216,16 +213,8 @@ impl GeometrySpec {
         match (&self.semi_axes_mm, any_radius) {
             (Some(_), true) => Err(invalid(path, "give either radii or semi_axes_mm, not both")),
             (Some([a, b]), false) => {
-                let a = s.value(
-                    &format!("{path}.semi_axes_mm[0]"),
-                    a,
-                    &Range::positive("mm"),
-                )?;
-                let b = s.value(
-                    &format!("{path}.semi_axes_mm[1]"),
-                    b,
-                    &Range::positive("mm"),
-                )?;
+                let a = s.value(&format!("{path}.semi_axes_mm[0]"), a, &ranges::SEMI_AXIS_MM)?;
+                let b = s.value(&format!("{path}.semi_axes_mm[1]"), b, &ranges::SEMI_AXIS_MM)?;
                 Ok(ContactGeometry::SemiAxes {
                     a_m: a * 1e-3,
                     b_m: b * 1e-3,
@@ -236,7 +225,7 @@ impl GeometrySpec {
                 let rolling = self.wheel_rolling_radius_m.as_ref().ok_or_else(|| {
                     invalid(path, format!("{key} is required (or give semi_axes_mm)"))
                 })?;
-                let r = s.value(&format!("{path}.{key}"), rolling, &Range::positive("m"))?;
+                let r = s.value(&format!("{path}.{key}"), rolling, &ranges::ROLLING_RADIUS_M)?;
                 let cos = angle_rad.cos();
                 if cos < 1e-3 {
                     return Err(invalid(
@@ -270,15 +259,25 @@ impl GeometrySpec {
     }
 }
 
-/// An optional radius: null = flat; zero is not a radius.
+/// An optional signed radius: null = flat; its magnitude in [`ranges::RADIUS_MAGNITUDE_M`].
 fn radius(s: &mut impl Sampler, path: &str, key: &str, p: &Option<Param>) -> Result<Option<f64>> {
     let Some(p) = p else { return Ok(None) };
     let path = format!("{path}.{key}");
-    let r = s.value(&path, p, &Range::any("m"))?;
+    let m = ranges::RADIUS_MAGNITUDE_M;
+    let r = s.value(&path, p, &Range::between(-m.hi, true, m.hi, true, m.unit))?;
     if r == 0.0 {
         return Err(invalid(
             path,
             "0 is not a radius: use null for a flat surface",
+        ));
+    }
+    if r.abs() < m.lo {
+        return Err(invalid(
+            path,
+            format!(
+                "{r} is outside the allowed range: the magnitude must lie in {}",
+                m.describe()
+            ),
         ));
     }
     Ok(Some(r))
@@ -293,20 +292,12 @@ impl FrictionSpec {
                 lambda,
                 kappa,
             } => FrictionModel::Falling(FallingFriction {
-                mu_static: s.value(
-                    &format!("{path}.mu_static"),
-                    mu_static,
-                    &Range::positive(""),
-                )?,
-                lambda: s.value(
-                    &format!("{path}.lambda"),
-                    lambda,
-                    &Range::between(0.0, true, 1.0, false, ""),
-                )?,
-                kappa: s.value(&format!("{path}.kappa"), kappa, &Range::positive(""))?,
+                mu_static: s.value(&format!("{path}.mu_static"), mu_static, &ranges::MU)?,
+                lambda: s.value(&format!("{path}.lambda"), lambda, &ranges::LAMBDA)?,
+                kappa: s.value(&format!("{path}.kappa"), kappa, &ranges::KAPPA)?,
             }),
             Self::Constant { mu } => FrictionModel::Constant(ConstantFriction {
-                mu: s.value(&format!("{path}.mu"), mu, &Range::positive(""))?,
+                mu: s.value(&format!("{path}.mu"), mu, &ranges::MU)?,
             }),
         })
     }

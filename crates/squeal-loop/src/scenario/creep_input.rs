@@ -1,7 +1,8 @@
 //! The input of `squeal creep`: one contact, numbers only, SI load and speed.
 
 use super::contact::{CreepageSpec, FastsimSpec, FrictionSpec, GeometrySpec, MaterialSpec};
-use super::param::{Param, Range};
+use super::param::Param;
+use super::ranges;
 use super::sampler::{FixedOnly, Sampler};
 use crate::error::{LoopError, Result};
 use contact_fastsim::{ContactLaw, Creepage, FrictionModel};
@@ -64,15 +65,11 @@ impl CreepInput {
         let normal_force_n = s.value(
             "normal_force_n",
             &self.normal_force_n,
-            &Range::positive("N"),
+            &ranges::NORMAL_FORCE_N,
         )?;
-        let speed_m_s = s.value("speed_m_s", &self.speed_m_s, &Range::positive("m/s"))?;
+        let speed_m_s = s.value("speed_m_s", &self.speed_m_s, &ranges::SPEED_M_S)?;
         let angle = match &self.angle_deg {
-            Some(p) => s.value(
-                "angle_deg",
-                p,
-                &Range::between(-89.9, true, 89.9, true, "deg"),
-            )?,
+            Some(p) => s.value("angle_deg", p, &ranges::ANGLE_DEG)?,
             None => 0.0,
         };
         let creepage = self.creepage.resolve("creepage", s)?;

@@ -2,6 +2,7 @@
 
 use super::contact::{CreepageSpec, FastsimSpec, FrictionSpec, GeometrySpec, MaterialSpec};
 use super::param::{Param, Range};
+use super::ranges;
 use super::sampler::{Draw, Nominal, Sampler, Validate};
 use crate::analysis::AnalysisParams;
 use crate::case_model::{CaseInput, ContactInput};
@@ -238,10 +239,11 @@ impl Scenario {
                 ),
             ));
         }
-        Range::between(1.0, true, 1e7, true, "").check("cases", file.cases as f64)?;
+        ranges::CASES.check("cases", file.cases as f64)?;
         let f = file.frequency_hz;
-        Range::between(0.0, false, 20_000.0, false, "Hz").check("frequency_hz.min", f.min)?;
-        Range::between(f.min, false, 20_000.0, true, "Hz").check("frequency_hz.max", f.max)?;
+        let hz = ranges::FREQUENCY_HZ;
+        Range::between(hz.lo, true, hz.hi, false, hz.unit).check("frequency_hz.min", f.min)?;
+        Range::between(f.min, false, hz.hi, true, hz.unit).check("frequency_hz.max", f.max)?;
         if !(1..=2).contains(&file.contacts.len()) {
             return Err(invalid(
                 "contacts",
@@ -254,8 +256,8 @@ impl Scenario {
         let mut wheel = load_wheel(&file.wheel.modal_model, base_dir)?;
         for (i, d) in file.wheel.damping_multipliers.iter().enumerate() {
             let path = format!("wheel.damping_multipliers[{i}]");
-            Range::positive("Hz").check(&format!("{path}.mode_hz"), d.mode_hz)?;
-            Range::positive("").check(&format!("{path}.factor"), d.factor)?;
+            ranges::FREQUENCY_HZ.check(&format!("{path}.mode_hz"), d.mode_hz)?;
+            ranges::DAMPING_FACTOR.check(&format!("{path}.factor"), d.factor)?;
             wheel
                 .scale_damping_near(d.mode_hz, d.factor, &Default::default())
                 .map_err(wheel_error(path))?;
@@ -277,8 +279,8 @@ impl Scenario {
         let mut s = self.clone();
         for (i, d) in edits.iter().enumerate() {
             let path = format!("damping multiplier {i} ({} Hz x {})", d.mode_hz, d.factor);
-            Range::positive("Hz").check(&path, d.mode_hz)?;
-            Range::positive("").check(&path, d.factor)?;
+            ranges::FREQUENCY_HZ.check(&path, d.mode_hz)?;
+            ranges::DAMPING_FACTOR.check(&path, d.factor)?;
             s.wheel
                 .scale_damping_near(d.mode_hz, d.factor, &Default::default())
                 .map_err(wheel_error(path))?;
@@ -304,7 +306,7 @@ impl Scenario {
             inner: s,
             drawn: Vec::new(),
         };
-        let speed_m_s = r.value("speed_m_s", &self.file.speed_m_s, &Range::positive("m/s"))?;
+        let speed_m_s = r.value("speed_m_s", &self.file.speed_m_s, &ranges::SPEED_M_S)?;
         let material = self.file.material.resolve("material", &mut r)?;
         let contacts = self
             .file
@@ -358,7 +360,7 @@ impl ContactSpec {
     fn resolve(&self, k: usize, s: &mut impl Sampler) -> Result<ContactInput> {
         let path = format!("contacts[{k}]");
         let p = |i: usize| format!("{path}.position_mm[{i}]");
-        let offset = Range::between(-999.0, true, 999.0, true, "mm");
+        let offset = ranges::POSITION_MM;
         let position_m = [
             s.value(&p(0), &self.position_mm[0], &offset)? * 1e-3,
             s.value(&p(1), &self.position_mm[1], &offset)? * 1e-3,
@@ -367,12 +369,12 @@ impl ContactSpec {
         let angle = s.value(
             &format!("{path}.angle_deg"),
             &self.angle_deg,
-            &Range::between(-89.9, true, 89.9, true, "deg"),
+            &ranges::ANGLE_DEG,
         )?;
         let normal_force_kn = s.value(
             &format!("{path}.normal_force_kn"),
             &self.normal_force_kn,
-            &Range::non_negative("kN"),
+            &ranges::NORMAL_FORCE_KN,
         )?;
         let creepage = self.creepage.resolve(&format!("{path}.creepage"), s)?;
         let geometry = self

@@ -9,6 +9,7 @@ mod contact;
 mod creep_input;
 mod file;
 mod param;
+pub mod ranges;
 mod sampler;
 
 pub use contact::{
@@ -23,6 +24,20 @@ pub use param::{Param, Range};
 pub use sampler::{Draw, FixedOnly, Nominal, Sampler, Validate};
 
 use crate::error::{Result, invalid};
+
+/// The JSON Schema of the scenario format, every numeric leaf with its allowed range.
+pub fn scenario_schema() -> schemars::Schema {
+    let mut s = schemars::schema_for!(ScenarioFile);
+    ranges::annotate(&mut s);
+    s
+}
+
+/// The JSON Schema of `squeal creep`'s input, every numeric leaf with its allowed range.
+pub fn creep_schema() -> schemars::Schema {
+    let mut s = schemars::schema_for!(CreepInput);
+    ranges::annotate(&mut s);
+    s
+}
 
 /// Parses JSON into `T`, naming the JSON path of any unknown key or wrong type.
 pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {

@@ -3,6 +3,7 @@
 //! `1.5`, `{"U": [lo, hi]}` (uniform), `{"N": [mean, sd]}` (normal), `{"LN": [mu, sigma]}`
 //! (log-normal: ln x is normal with mean mu and standard deviation sigma).
 
+use super::ranges::SUPPORT_SIGMAS;
 use crate::error::{Result, invalid};
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, LogNormal, Normal};
@@ -184,23 +185,21 @@ impl Param {
             }
             Self::Normal(mean, sd) => {
                 range.check(&format!("{path}.N[0]"), mean)?;
-                Range::non_negative(range.unit)
-                    .check(&format!("{path}.N[1]"), sd)
-                    .map(|_| ())
+                Range::non_negative(range.unit).check(&format!("{path}.N[1]"), sd)?;
+                let k = SUPPORT_SIGMAS;
+                support(path, "N", range, mean - k * sd, mean + k * sd)
             }
             Self::LogNormal(mu, sigma) => {
                 Range::any("").check(&format!("{path}.LN[0]"), mu)?;
                 Range::non_negative("").check(&format!("{path}.LN[1]"), sigma)?;
-                if !(range.lo <= 0.0 && range.hi.is_infinite()) {
-                    return Err(invalid(
-                        path,
-                        format!(
-                            "a log-normal draw can leave the allowed range {}",
-                            range.describe()
-                        ),
-                    ));
-                }
-                Ok(())
+                let k = SUPPORT_SIGMAS;
+                support(
+                    path,
+                    "LN",
+                    range,
+                    (mu - k * sigma).exp(),
+                    (mu + k * sigma).exp(),
+                )
             }
         }
     }
@@ -216,6 +215,22 @@ impl Param {
             }
         }
     }
+}
+
+/// Checks that a distribution's draws, within [`SUPPORT_SIGMAS`] standard deviations, stay
+/// inside `range` (an unbounded normal otherwise draws e.g. negative speeds now and then).
+fn support(path: &str, key: &str, range: &Range, lo: f64, hi: f64) -> Result<()> {
+    if range.contains(lo) && range.contains(hi) {
+        return Ok(());
+    }
+    Err(invalid(
+        format!("{path}.{key}"),
+        format!(
+            "draws reach [{lo:.6}, {hi:.6}] within {SUPPORT_SIGMAS} standard deviations, \
+             outside the allowed range {}",
+            range.describe()
+        ),
+    ))
 }
 
 impl Serialize for Param {
