@@ -6,6 +6,7 @@
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 mod commands;
+mod flags;
 mod input;
 mod plots;
 mod progress;
@@ -29,24 +30,33 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// One contact: Hertz, creep force, and the linearised law (K, H). JSON in, JSON out.
+    #[command(allow_negative_numbers = true)]
     Creep(commands::creep::Args),
     /// The Monte Carlo of a scenario: possible squeal frequencies of every case (main job).
+    #[command(allow_negative_numbers = true)]
     Sweep(commands::sweep::Args),
     /// Wheel, rail, contact and total mobilities of the nominal case, as CSV.
+    #[command(allow_negative_numbers = true)]
     Mobility(commands::mobility::Args),
     /// Checks a scenario file without running it.
+    #[command(allow_negative_numbers = true)]
     Validate(commands::validate::Args),
     /// Prints the JSON Schema of the scenario format.
+    #[command(allow_negative_numbers = true)]
     Schema(commands::schema::Args),
     /// The damping study: squeal occurrence per wheel mode before and after damping
     /// multipliers, given or searched for.
+    #[command(allow_negative_numbers = true)]
     Damping(commands::damping::Args),
     /// Cases integrated in time with the nonlinear contact laws: which predicted tones
     /// grow, their limit-cycle amplitude and level.
+    #[command(allow_negative_numbers = true)]
     Simulate(commands::simulate::Args),
     /// Eigenvalue loci of one case's open loop (Re/Im of lambda against frequency).
+    #[command(allow_negative_numbers = true)]
     Loci(commands::loci::Args),
     /// Axisymmetric FE model of a wheel cross-section, written as a modal model.
+    #[command(allow_negative_numbers = true)]
     WheelFe(commands::wheel_fe::Args),
 }
 

@@ -32,13 +32,32 @@ impl Input {
 pub struct Draws {
     /// Number of cases (overrides the scenario's `cases`), 1 to 10 000 000.
     #[arg(long)]
-    pub cases: Option<usize>,
+    pub cases: Option<i64>,
     /// Seed (overrides the scenario's `seed`).
     #[arg(long)]
     pub seed: Option<u64>,
     /// Worker threads (default: all cores), 1 to 256. Results do not depend on it.
     #[arg(long)]
-    pub threads: Option<usize>,
+    pub threads: Option<i64>,
+}
+
+impl Draws {
+    /// `--cases`, checked against the scenario's `cases` range.
+    pub fn cases(&self) -> Result<Option<usize>> {
+        crate::flags::whole_opt("--cases", self.cases, &squeal_loop::scenario::ranges::CASES)
+    }
+
+    /// `--threads`, checked: 1 to [`MAX_THREADS`](squeal_loop::MAX_THREADS).
+    pub fn threads(&self) -> Result<Option<usize>> {
+        let range = squeal_loop::scenario::Range::between(
+            1.0,
+            true,
+            squeal_loop::MAX_THREADS as f64,
+            true,
+            "(whole number)",
+        );
+        crate::flags::whole_opt("--threads", self.threads, &range)
+    }
 }
 
 /// A loaded scenario with the text it came from (hashed into every result).

@@ -88,6 +88,8 @@ pub enum TimeError {
 /// Result alias of this crate.
 pub type Result<T> = std::result::Result<T, TimeError>;
 
+use squeal_loop::scenario::Compact;
+
 pub(crate) fn invalid(
     field: impl Into<String>,
     value: impl std::fmt::Display,
@@ -118,6 +120,11 @@ pub(crate) fn check_range(
         Ok(value)
     } else {
         let open = if inclusive_lo { "[" } else { "(" };
-        Err(invalid(field, value, format!("{open}{lo}, {hi}] {unit}")))
+        let (lo, hi) = (Compact(lo), Compact(hi));
+        Err(invalid(
+            field,
+            Compact(value),
+            format!("{open}{lo}, {hi}] {unit}"),
+        ))
     }
 }

@@ -139,7 +139,7 @@ impl TimeDomain {
             };
             return Err(invalid(
                 field,
-                value,
+                squeal_loop::scenario::Compact(value),
                 "at most 1e9 time steps of the duration",
             ));
         }

@@ -5,7 +5,7 @@
 use crate::{progress, scenario_source};
 use anyhow::{Context, Result, bail};
 use serde_json::json;
-use squeal_loop::scenario::DampingMultiplier;
+use squeal_loop::scenario::{DampingMultiplier, ranges};
 use squeal_loop::{
     DampingOutcome, ModeOccurrence, SearchParams, apply_multipliers, search_multipliers,
 };
@@ -17,8 +17,9 @@ pub struct Args {
     input: scenario_source::Input,
     /// A damping multiplier `HZ:FACTOR` on the mode nearest HZ (repeatable), e.g. the
     /// paper's `--mode 2480:15 --mode 1420:5 --mode 1270:6`.
-    #[arg(long = "mode", value_parser = parse_multiplier)]
-    modes: Vec<DampingMultiplier>,
+    /// HZ in [1, 20000], FACTOR in (0, 1000] (the scenario's `damping_multipliers` ranges).
+    #[arg(long = "mode", allow_hyphen_values = true)]
+    modes: Vec<String>,
     /// Search for the smallest multipliers that bring every mode below `--target`.
     #[arg(long)]
     search: bool,
@@ -32,21 +33,18 @@ pub struct Args {
     draws: scenario_source::Draws,
 }
 
-fn parse_multiplier(text: &str) -> std::result::Result<DampingMultiplier, String> {
+/// Reads `HZ:FACTOR` and checks both against the scenario's `damping_multipliers` ranges.
+fn parse_multiplier(text: &str) -> Result<DampingMultiplier> {
     let (hz, factor) = text
         .split_once(':')
-        .ok_or_else(|| format!("`{text}`: expected HZ:FACTOR, e.g. 1420:5"))?;
-    let mode_hz: f64 = hz
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{hz}`: not a frequency in Hz"))?;
-    let factor: f64 = factor
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{factor}`: not a factor"))?;
-    if !(mode_hz.is_finite() && mode_hz > 0.0 && factor.is_finite() && factor > 0.0) {
-        return Err(format!("`{text}`: frequency and factor must be positive"));
-    }
+        .with_context(|| format!("--mode: `{text}`: expected HZ:FACTOR, e.g. 1420:5"))?;
+    let number = |part: &str, what: &str| -> Result<f64> {
+        part.trim()
+            .parse()
+            .with_context(|| format!("--mode: `{part}` in `{text}`: not a {what}"))
+    };
+    let mode_hz = ranges::FREQUENCY_HZ.check("--mode HZ", number(hz, "frequency in Hz")?)?;
+    let factor = ranges::DAMPING_FACTOR.check("--mode FACTOR", number(factor, "factor")?)?;
     Ok(DampingMultiplier { mode_hz, factor })
 }
 
@@ -61,7 +59,13 @@ pub fn run(args: &Args) -> Result<()> {
             args.target
         );
     }
-    let source = args.input.open(args.draws.seed, args.draws.cases)?;
+    let modes = args
+        .modes
+        .iter()
+        .map(|m| parse_multiplier(m))
+        .collect::<Result<Vec<_>>>()?;
+    let threads = args.draws.threads()?;
+    let source = args.input.open(args.draws.seed, args.draws.cases()?)?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;
     let bar = progress::bar(0, "cases (all runs)");
@@ -76,10 +80,10 @@ pub fn run(args: &Args) -> Result<()> {
             max_factor: args.max_factor,
             ..SearchParams::default()
         };
-        search_multipliers(scenario, cases, &params, args.draws.threads, &tick)?
+        search_multipliers(scenario, cases, &params, threads, &tick)?
     } else {
         bar.set_length(2 * cases as u64);
-        apply_multipliers(scenario, cases, &args.modes, args.draws.threads, &tick)?
+        apply_multipliers(scenario, cases, &modes, threads, &tick)?
     };
     bar.finish_and_clear();
     print!("{}", table(&outcome, args.target));

@@ -20,7 +20,7 @@ pub struct Args {
     /// Case number of the Monte Carlo (draws as in `squeal sweep`); without it the nominal
     /// case (every distribution at its mean).
     #[arg(long)]
-    case: Option<usize>,
+    case: Option<i64>,
     /// Lowest frequency, Hz (default: the scenario's; not below it: the model, its rail
     /// table included, is built for the scenario's `frequency_hz`).
     #[arg(long)]
@@ -30,7 +30,7 @@ pub struct Args {
     max_hz: Option<f64>,
     /// Frequencies on the logarithmic grid, 2 to 200 000.
     #[arg(long, default_value_t = 20_000)]
-    points: usize,
+    points: i64,
 }
 
 /// Runs the command.
@@ -58,16 +58,20 @@ pub fn run(args: &Args) -> Result<()> {
         "Hz (above --min-hz, within the scenario's frequency_hz)",
     )
     .check("--max-hz", hi)?;
-    Range::between(2.0, true, MAX_POINTS as f64, true, "(whole number)")
-        .check("--points", args.points as f64)?;
+    let points = crate::flags::whole(
+        "--points",
+        args.points,
+        &Range::between(2.0, true, MAX_POINTS as f64, true, "(whole number)"),
+    )?;
+    let case = crate::flags::whole_opt("--case", args.case, &crate::flags::CASE_INDEX)?;
     let study = Study::new(s)?;
-    let (input, _) = match args.case {
+    let (input, _) = match case {
         Some(i) => s.case(i)?,
         None => s.nominal()?,
     };
     let model = study.model(&input)?;
-    let grid: Vec<f64> = (0..args.points)
-        .map(|i| lo * (hi / lo).powf(i as f64 / (args.points - 1) as f64))
+    let grid: Vec<f64> = (0..points)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (points - 1) as f64))
         .collect();
     let bar = progress::bar(1, "case");
     let g = |w: f64| {
@@ -95,7 +99,7 @@ pub fn run(args: &Args) -> Result<()> {
     let meta = source.record(
         "squeal-loci/1",
         json!({
-        "case": args.case,
+        "case": case,
         "frequency_hz": [lo, hi],
         "points": samples.len(),
         "crossings": crossings,
@@ -108,8 +112,7 @@ pub fn run(args: &Args) -> Result<()> {
     let title = format!(
         "{}, {}",
         s.file.name,
-        args.case
-            .map_or("nominal case".to_owned(), |c| format!("case {c}"))
+        case.map_or("nominal case".to_owned(), |c| format!("case {c}"))
     );
     plots::loci(&args.input.out, &title, &samples, &analysis.unstable)?;
     for u in &analysis.unstable {

@@ -19,21 +19,24 @@ pub struct Args {
     /// Frequencies on the logarithmic grid over the scenario's range (each wheel mode's
     /// half-power band is added on top), 2 to 100 000.
     #[arg(long, default_value_t = 400)]
-    points: usize,
+    points: i64,
 }
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
     let source = args.input.open(None, None)?;
     let scenario = &source.scenario;
-    Range::between(2.0, true, 100_000.0, true, "(whole number)")
-        .check("--points", args.points as f64)?;
+    let points = crate::flags::whole(
+        "--points",
+        args.points,
+        &Range::between(2.0, true, 100_000.0, true, "(whole number)"),
+    )?;
     let study = Study::new(scenario)?;
     let (input, _) = scenario.nominal()?;
     let model = study.model(&input)?;
     let wheel_ref = PointMobility::new(&scenario.wheel);
     let band = scenario.file.frequency_hz;
-    let grid = squeal_loop::frequency_grid(band.min, band.max, args.points, scenario.wheel.modes());
+    let grid = squeal_loop::frequency_grid(band.min, band.max, points, scenario.wheel.modes());
     let dofs = 4 * model.active().len();
     let names: Vec<&str> = model
         .active()

@@ -10,9 +10,10 @@
 //! tone of each, its amplitude and level, and the tones grouped over the cases. Every JSON
 //! file records the scenario, its SHA-256, the program version and the seed.
 
-use crate::{plots, progress, scenario_source};
+use crate::{flags, plots, progress, scenario_source};
 use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
+use squeal_loop::scenario::ranges;
 use squeal_loop::{Study, analyse};
 use squeal_time::{
     CaseReport, ContactModel, RadiationParams, ReportParams, Simulation, SimulationParams,
@@ -30,17 +31,17 @@ pub struct Args {
     /// One case of the scenario's Monte Carlo (0-based). Without --case, --cases or
     /// --from-sweep: the nominal case.
     #[arg(long, conflicts_with_all = ["cases", "from_sweep"])]
-    case: Option<usize>,
-    /// Several cases, comma-separated (e.g. `0,3,7`).
+    case: Option<i64>,
+    /// Several cases, comma-separated (e.g. `0,3,7`), each 0 to 9 999 999.
     #[arg(long, value_delimiter = ',', conflicts_with = "from_sweep")]
-    cases: Vec<usize>,
+    cases: Vec<i64>,
     /// The cases with possible squeal of a `squeal sweep` output folder (its summary.json,
     /// made from the same scenario: the hashes must agree; its seed is used).
     #[arg(long)]
     from_sweep: Option<PathBuf>,
-    /// At most this many cases from --from-sweep (the first, in case order), at least 1.
+    /// At most this many cases from --from-sweep (the first, in case order), 1 to 10 000 000.
     #[arg(long, default_value_t = 20)]
-    max_cases: usize,
+    max_cases: i64,
     /// Seed (overrides the scenario's; the drawn cases depend on it).
     #[arg(long)]
     seed: Option<u64>,
@@ -74,17 +75,19 @@ pub struct Args {
 /// Which cases to run: `None` is the nominal case.
 fn selected_cases(args: &Args, source: &scenario_source::Source) -> Result<Vec<Option<usize>>> {
     if let Some(c) = args.case {
-        return Ok(vec![Some(c)]);
+        return Ok(vec![Some(flags::whole("--case", c, &flags::CASE_INDEX)?)]);
     }
     if !args.cases.is_empty() {
-        return Ok(args.cases.iter().map(|&c| Some(c)).collect());
+        return args
+            .cases
+            .iter()
+            .map(|&c| flags::whole("--cases", c, &flags::CASE_INDEX).map(Some))
+            .collect();
     }
     let Some(dir) = &args.from_sweep else {
         return Ok(vec![None]);
     };
-    if args.max_cases == 0 {
-        bail!("--max-cases: 0 is outside the allowed range [1, inf)");
-    }
+    let max_cases = flags::whole("--max-cases", args.max_cases, &ranges::CASES)?;
     let path = dir.join("summary.json");
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
@@ -109,7 +112,7 @@ fn selected_cases(args: &Args, source: &scenario_source::Source) -> Result<Vec<O
         .unwrap_or_default();
     cases.sort_unstable();
     cases.dedup();
-    cases.truncate(args.max_cases);
+    cases.truncate(max_cases);
     if cases.is_empty() {
         bail!(
             "--from-sweep: {} lists no case with possible squeal",
@@ -124,9 +127,7 @@ fn seed(args: &Args) -> Result<Option<u64>> {
     let Some(dir) = &args.from_sweep else {
         return Ok(args.seed);
     };
-    if args.max_cases == 0 {
-        bail!("--max-cases: 0 is outside the allowed range [1, inf)");
-    }
+    flags::whole("--max-cases", args.max_cases, &ranges::CASES)?;
     let path = dir.join("summary.json");
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;

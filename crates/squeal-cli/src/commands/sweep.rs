@@ -3,6 +3,7 @@
 use crate::{plots, progress, scenario_source};
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
+use squeal_loop::scenario::{Range, ranges};
 use squeal_loop::{CaseRecord, Study, band_occurrence, mode_occurrence, tone_occurrence};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -14,11 +15,11 @@ pub struct Args {
     input: scenario_source::Input,
     #[command(flatten)]
     draws: scenario_source::Draws,
-    /// Tones to compare with (Hz, comma-separated), e.g. measured squeal tones; the summary
+    /// Tones to compare with (Hz, comma-separated, each in [1, 20000]), e.g. measured squeal tones; the summary
     /// gains the fraction of cases squealing within `--tone-tolerance` of each.
     #[arg(long, value_delimiter = ',')]
     tones: Vec<f64>,
-    /// Relative tolerance for `--tones`.
+    /// Relative tolerance for `--tones`, in (0, 1).
     #[arg(long, default_value_t = 0.05)]
     tone_tolerance: f64,
     /// Skip the figures (Fig. 4 analogue and occurrence histogram, SVG and PNG).
@@ -28,24 +29,23 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    let source = args.input.open(args.draws.seed, args.draws.cases)?;
+    for &t in &args.tones {
+        ranges::FREQUENCY_HZ.check("--tones", t)?;
+    }
+    Range::between(0.0, false, 1.0, false, "").check("--tone-tolerance", args.tone_tolerance)?;
+    let threads = args.draws.threads()?;
+    let source = args.input.open(args.draws.seed, args.draws.cases()?)?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;
     let start = Instant::now();
     let study = Study::new(scenario)?;
     let bar = progress::bar(cases as u64, "cases");
-    let records = study.run(cases, args.draws.threads, &|| bar.inc(1))?;
+    let records = study.run(cases, threads, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
     let mut summary = summary(&source, &records, elapsed);
     if !args.tones.is_empty() {
-        if !(args.tone_tolerance > 0.0 && args.tone_tolerance < 1.0) {
-            anyhow::bail!(
-                "--tone-tolerance: {} is outside the allowed range (0, 1)",
-                args.tone_tolerance
-            );
-        }
         let tones = tone_occurrence(&records, &args.tones, args.tone_tolerance);
         summary["tones"] = json!({
             "relative_tolerance": args.tone_tolerance,

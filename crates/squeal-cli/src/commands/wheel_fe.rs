@@ -9,12 +9,14 @@ use wheel_fe::{Params, Progress, Section, solve_section};
 /// Arguments of `squeal wheel-fe`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Cross-section file (`squeal-wheel-section/1`; `-` reads standard input).
+    /// Cross-section file (`squeal-wheel-section/1`; `-` reads standard input). Its mesh
+    /// may have at most 20 000 elements (`mesh.element_size_mm` is refused before meshing
+    /// if finer).
     section: String,
     /// The modal model to write.
     #[arg(long)]
     out: PathBuf,
-    /// Highest natural frequency kept, Hz (overrides the section file's).
+    /// Highest natural frequency kept, Hz (overrides the section file's), in (0, 1e6].
     #[arg(long)]
     max_hz: Option<f64>,
 }

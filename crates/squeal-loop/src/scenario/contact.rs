@@ -1,7 +1,7 @@
 //! The contact part of a scenario (and of `squeal creep`'s input): file types in the units of
 //! the file, and their conversion to the SI types of `contact-fastsim`.
 
-use super::param::{Param, Range};
+use super::param::{Compact, Param, Range};
 use super::ranges;
 use super::sampler::Sampler;
 use crate::error::{LoopError, Result, invalid};
@@ -275,7 +275,8 @@ fn radius(s: &mut impl Sampler, path: &str, key: &str, p: &Option<Param>) -> Res
         return Err(invalid(
             path,
             format!(
-                "{r} is outside the allowed range: the magnitude must lie in {}",
+                "{} is outside the allowed range: the magnitude must lie in {}",
+                Compact(r),
                 m.describe()
             ),
         ));

@@ -20,7 +20,7 @@ pub use file::{
     AnalysisSpec, ContactSpec, DampingMultiplier, Drawn, FrequencyRange, ModalModelSpec,
     SCENARIO_SCHEMA, Scenario, ScenarioFile, WheelSpec, case_stream,
 };
-pub use param::{Param, Range};
+pub use param::{Compact, Param, Range};
 pub use sampler::{Draw, FixedOnly, Nominal, Sampler, Validate};
 
 use crate::error::{Result, invalid};

@@ -27,6 +27,22 @@ pub enum Param {
     LogNormal(f64, f64),
 }
 
+/// A number as a message shows it: plain between 1e-4 and 1e7, else in exponent form
+/// (`1e308`, not three hundred digits).
+#[derive(Debug, Clone, Copy)]
+pub struct Compact(pub f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 /// The allowed range of a leaf, with its unit, used both for fixed values, the support of
 /// distributions and each drawn value.
 #[derive(Debug, Clone, Copy)]
@@ -108,17 +124,7 @@ impl Range {
 
     /// `[0, inf) kN`-style text.
     pub fn describe(&self) -> String {
-        let num = |v: f64| {
-            if v.is_infinite() {
-                if v > 0.0 {
-                    "inf".to_owned()
-                } else {
-                    "-inf".to_owned()
-                }
-            } else {
-                format!("{v}")
-            }
-        };
+        let num = |v: f64| Compact(v).to_string();
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
@@ -141,7 +147,11 @@ impl Range {
         } else {
             Err(invalid(
                 path,
-                format!("{v} is outside the allowed range {}", self.describe()),
+                format!(
+                    "{} is outside the allowed range {}",
+                    Compact(v),
+                    self.describe()
+                ),
             ))
         }
     }
