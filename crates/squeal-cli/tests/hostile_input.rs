@@ -203,8 +203,9 @@ fn run_suite(
 /// inside is reported at the enum's own path. Known gap (issue 12): for these the message
 /// must name the enum's path.
 const TAGGED: &[&str] = &["friction", "track"];
-/// The same for a wheel section (`"kind"`, `"rule"`).
-const TAGGED_SECTION: &[&str] = &["geometry", "damping"];
+/// The same for a wheel section's `"rule"` (`geometry`, tagged by `"kind"`, is read again
+/// by wheel-fe to name the key inside).
+const TAGGED_SECTION: &[&str] = &["damping"];
 
 /// Whether `message` names `path`: the whole path; for a value the parser refused inside a
 /// distribution or an array, the path up to the last key; for a derived quantity (a Hertz

@@ -65,6 +65,33 @@ pub enum GeometrySpec {
     ResilientWheel(ResilientWheelDims),
 }
 
+/// The error inside `geometry`, with its path there. Serde reports an error inside an
+/// internally tagged enum at the enum itself (it buffers the object before choosing the
+/// variant by `kind`), so the variant's content is read again on its own to name the key.
+fn geometry_error(text: &str) -> Option<(String, String)> {
+    let file: serde_json::Value = serde_json::from_str(text).ok()?;
+    let mut g = file.get("geometry")?.as_object()?.clone();
+    let kind = g.remove("kind")?;
+    let (prefix, e) = match kind.as_str()? {
+        "resilient_wheel" => (
+            "geometry",
+            serde_path_to_error::deserialize::<_, ResilientWheelDims>(serde_json::Value::Object(g))
+                .err()?,
+        ),
+        "blocks" => (
+            "geometry.regions",
+            serde_path_to_error::deserialize::<_, Vec<RegionSpec>>(g.remove("regions")?).err()?,
+        ),
+        _ => return None,
+    };
+    let path = match e.path().to_string().as_str() {
+        "." => prefix.to_owned(),
+        p if p.starts_with('[') => format!("{prefix}{p}"),
+        p => format!("{prefix}.{p}"),
+    };
+    Some((path, e.inner().to_string()))
+}
+
 /// Support of the hub bore.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "support", rename_all = "snake_case", deny_unknown_fields)]
@@ -178,9 +205,12 @@ impl SectionFile {
     /// Parse a section file; errors carry the JSON path.
     pub fn from_json_str(text: &str) -> Result<Self> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(de).map_err(|e| WheelFeError::Parse {
-            path: e.path().to_string(),
-            message: e.inner().to_string(),
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let (path, message) = match geometry_error(text) {
+                Some(inner) if e.path().to_string() == "geometry" => inner,
+                _ => (e.path().to_string(), e.inner().to_string()),
+            };
+            WheelFeError::Parse { path, message }
         })
     }
 
