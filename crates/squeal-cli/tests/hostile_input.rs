@@ -4,8 +4,9 @@
 //! Each input must end in time, without a panic, in either a finite result or a one-line
 //! error naming the JSON path of what was changed.
 //!
-//! JSON has no NaN or infinity (RFC 8259, sect. 6): serde_json reads `1e400` as an error and
-//! `"NaN"` is a string, so both reach the parser's type check; ±1e308 stand for the overflow.
+//! JSON has no NaN or infinity (RFC 8259, sect. 6): serde_json reads `±1e400` (the text an
+//! infinity would be written as) as an error and `"NaN"` is a string, so both reach the
+//! parser's checks; ±1e308 stand for the overflow.
 
 use serde_json::Value;
 use squeal_loop::Study;
@@ -25,6 +26,11 @@ fn root() -> &'static Path {
 fn fixture(rel: &str) -> String {
     std::fs::read_to_string(root().join(rel)).unwrap()
 }
+
+/// Placeholders replaced in the text by `1e400` and `-1e400`, the JSON spellings of ±inf
+/// (serde_json refuses them as out of range).
+const POS_INF: &str = "@+inf@";
+const NEG_INF: &str = "@-inf@";
 
 /// A mutation: the changed text and the path the error must name (None: any one-line error).
 struct Mutation {
@@ -99,9 +105,12 @@ fn mutations(text: &str) -> Vec<Mutation> {
     leaves(&original, "", &mut all);
     let mut out = Vec::new();
     let mut push = |what: String, v: &Value, path: Option<String>| {
+        let text = serde_json::to_string(v).unwrap();
         out.push(Mutation {
             what,
-            text: serde_json::to_string(v).unwrap(),
+            text: text
+                .replace(&format!("\"{POS_INF}\""), "1e400")
+                .replace(&format!("\"{NEG_INF}\""), "-1e400"),
             path,
         });
     };
@@ -109,6 +118,8 @@ fn mutations(text: &str) -> Vec<Mutation> {
         let replacements: Vec<(String, Value)> = if value.is_number() {
             vec![
                 ("\"NaN\"".into(), Value::from("NaN")),
+                ("1e400 (+inf)".into(), Value::from(POS_INF)),
+                ("-1e400 (-inf)".into(), Value::from(NEG_INF)),
                 ("1e308".into(), Value::from(1e308)),
                 ("-1e308".into(), Value::from(-1e308)),
                 ("0".into(), Value::from(0.0)),

@@ -143,17 +143,56 @@ impl<'s> Study<'s> {
                 })
                 .collect()
         });
-        if let Some(Err(first)) = records.first().map(|r| &r.outcome)
-            && records.iter().all(|r| r.outcome.is_err())
-        {
-            return Err(invalid(
-                "cases",
-                format!(
-                    "every one of the {} cases failed; case 0: {first}",
-                    records.len()
-                ),
-            ));
-        }
+        some_case_succeeded(&records)?;
         Ok(records)
+    }
+}
+
+/// A run in which every case failed is an error quoting the first failure (a sweep reporting
+/// "0 with possible squeal" would read as a quiet curve).
+fn some_case_succeeded(records: &[CaseRecord]) -> Result<()> {
+    match records.first().map(|r| &r.outcome) {
+        Some(Err(first)) if records.iter().all(|r| r.outcome.is_err()) => Err(invalid(
+            "cases",
+            format!(
+                "every one of the {} cases failed; case 0: {first}",
+                records.len()
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn failed(index: usize) -> CaseRecord {
+        CaseRecord {
+            index,
+            drawn: Vec::new(),
+            dropped: Vec::new(),
+            outcome: Err(format!("case {index}: no Hertz ellipse")),
+        }
+    }
+
+    #[test]
+    fn a_run_whose_every_case_failed_is_an_error_quoting_case_0() {
+        let e = some_case_succeeded(&[failed(0), failed(1)])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("cases: every one of the 2 cases failed; case 0: case 0: no Hertz"),
+            "{e}"
+        );
+        assert!(some_case_succeeded(&[]).is_ok());
+        let mut one_ok = failed(1);
+        one_ok.outcome = Ok(CaseAnalysis {
+            unstable: Vec::new(),
+            evaluations: 0,
+            truncated: false,
+            closed_loop: None,
+        });
+        assert!(some_case_succeeded(&[failed(0), one_ok]).is_ok());
     }
 }
