@@ -2,7 +2,7 @@
 //! the analyst's view of an instability (a locus crossing the real axis beyond +1).
 
 use crate::{plots, progress, scenario_source};
-use anyhow::Result;
+use anyhow::{Context, Result};
 use serde_json::json;
 use squeal_loop::scenario::Range;
 use squeal_loop::{Study, analyse, loci};
@@ -90,7 +90,8 @@ pub fn run(args: &Args) -> Result<()> {
             let _ = writeln!(csv, "{f},{j},{},{}", l.re, l.im);
         }
     }
-    std::fs::write(args.input.out.join("loci.csv"), csv)?;
+    let path = args.input.out.join("loci.csv");
+    std::fs::write(&path, csv).with_context(|| format!("writing {}", path.display()))?;
     let crossings: Vec<_> = analysis
         .unstable
         .iter()
@@ -105,10 +106,9 @@ pub fn run(args: &Args) -> Result<()> {
         "crossings": crossings,
         }),
     );
-    std::fs::write(
-        args.input.out.join("loci.json"),
-        serde_json::to_string_pretty(&meta)? + "\n",
-    )?;
+    let path = args.input.out.join("loci.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&meta)? + "\n")
+        .with_context(|| format!("writing {}", path.display()))?;
     let title = format!(
         "{}, {}",
         s.file.name,

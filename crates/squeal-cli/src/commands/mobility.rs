@@ -117,10 +117,9 @@ pub fn run(args: &Args) -> Result<()> {
         "frequencies": grid.len(),
         }),
     );
-    std::fs::write(
-        args.input.out.join("mobility.json"),
-        serde_json::to_string_pretty(&meta)? + "\n",
-    )?;
+    let path = args.input.out.join("mobility.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&meta)? + "\n")
+        .with_context(|| format!("writing {}", path.display()))?;
     let rail_ref = study.rail().map(|_| rail_refs.as_slice());
     plots::mobility(&args.input.out, &grid, &names, &wheels, &rails, rail_ref)?;
     eprintln!(
