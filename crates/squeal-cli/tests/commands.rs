@@ -278,3 +278,42 @@ fn simulate_writes_histories_spectra_and_a_summary() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("duration"));
 }
+
+#[test]
+fn negative_and_oversized_command_line_numbers_get_the_range_error_naming_the_flag() {
+    let out = temp("flags");
+    let out = out.to_str().unwrap();
+    for (args, flag) in [
+        (vec!["sweep", "--out", out, "--cases", "-1"], "--cases: -1"),
+        (
+            vec!["sweep", "--out", out, "--threads", "100000"],
+            "--threads: 100000",
+        ),
+        (
+            vec!["sweep", "--out", out, "--tones", "NaN"],
+            "--tones: NaN",
+        ),
+        (
+            vec!["mobility", "--out", out, "--points", "1000000000"],
+            "--points: 1e9",
+        ),
+        (
+            vec!["damping", "--out", out, "--mode", "-2480:5"],
+            "--mode HZ: -2480",
+        ),
+        (
+            vec!["simulate", "--out", out, "--duration", "-1"],
+            "duration_s: -1",
+        ),
+    ] {
+        let o = squeal(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.starts_with(&format!("error: {flag}"))
+                && err.contains("allowed")
+                && err.trim_end().lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+}
