@@ -167,46 +167,76 @@ fn mutations(text: &str) -> Vec<Mutation> {
     out
 }
 
-/// Runs `check` on every mutation of `text`; returns (accepted, refused).
+/// What one mutation gave: accepted, or refused; and what is wrong with the outcome.
+fn try_one(
+    m: &Mutation,
+    tagged: &[&str],
+    check: &(dyn Fn(&str) -> Result<(), String> + Sync),
+) -> (bool, Vec<String>) {
+    let mut failures = Vec::new();
+    let start = Instant::now();
+    let result = catch_unwind(AssertUnwindSafe(|| check(&m.text)));
+    let elapsed = start.elapsed();
+    if elapsed > TIME_LIMIT {
+        failures.push(format!("{}: took {elapsed:?}", m.what));
+    }
+    let accepted = match result {
+        Err(_) => {
+            failures.push(format!("{}: panicked", m.what));
+            false
+        }
+        Ok(Ok(())) => true,
+        Ok(Err(e)) => {
+            if e.contains('\n') {
+                failures.push(format!("{}: message on several lines: {e}", m.what));
+            }
+            if let Some(p) = &m.path
+                && !names(&e, p, tagged)
+            {
+                failures.push(format!("{}: message does not name `{p}`: {e}", m.what));
+            }
+            false
+        }
+    };
+    (accepted, failures)
+}
+
+/// Runs `check` on every mutation of `text` (on two threads: the machine's cores); returns
+/// (accepted, refused).
 fn run_suite(
     name: &str,
     text: &str,
     tagged: &[&str],
-    check: &dyn Fn(&str) -> Result<(), String>,
+    check: &(dyn Fn(&str) -> Result<(), String> + Sync),
 ) -> (usize, usize) {
-    let (mut ok, mut refused) = (0, 0);
-    let mut failures = Vec::new();
-    for m in mutations(text) {
-        let start = Instant::now();
-        let result = catch_unwind(AssertUnwindSafe(|| check(&m.text)));
-        let elapsed = start.elapsed();
-        if elapsed > TIME_LIMIT {
-            failures.push(format!("{}: took {elapsed:?}", m.what));
-        }
-        match result {
-            Err(_) => failures.push(format!("{}: panicked", m.what)),
-            Ok(Ok(())) => ok += 1,
-            Ok(Err(e)) => {
-                refused += 1;
-                if e.contains('\n') {
-                    failures.push(format!("{}: message on several lines: {e}", m.what));
-                }
-                if let Some(p) = &m.path
-                    && !names(&e, p, tagged)
-                {
-                    failures.push(format!("{}: message does not name `{p}`: {e}", m.what));
-                }
-            }
-        }
-    }
+    let all = mutations(text);
+    let results: Vec<(bool, Vec<String>)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = all
+            .chunks(all.len().div_ceil(2).max(1))
+            .map(|chunk| {
+                scope.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|m| try_one(m, tagged, check))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap())
+            .collect()
+    });
+    let ok = results.iter().filter(|r| r.0).count();
+    let failures: Vec<String> = results.into_iter().flat_map(|r| r.1).collect();
     assert!(
         failures.is_empty(),
         "{name}: {} of {} inputs failed:\n{}",
         failures.len(),
-        ok + refused,
+        all.len(),
         failures.join("\n")
     );
-    (ok, refused)
+    (ok, all.len() - ok)
 }
 
 /// Objects whose inner paths serde cannot report: internally tagged enums (`"law"`,
