@@ -17,6 +17,18 @@ use crate::occurrence::{ModeOccurrence, mode_occurrence};
 use crate::scenario::{DampingMultiplier, Range, Scenario};
 use crate::study::Study;
 
+/// Allowed largest multiplier of a search: a factor below 1 would remove damping; beyond the
+/// scenario's damping-factor range the wheel is no longer a lightly damped structure.
+pub const MAX_FACTOR: Range = Range::between(
+    1.0,
+    false,
+    crate::scenario::ranges::DAMPING_FACTOR.hi,
+    true,
+    "",
+);
+/// Allowed target occurrence: a fraction of the cases, neither none nor all.
+pub const TARGET: Range = Range::between(0.0, false, 1.0, false, "");
+
 /// Knobs of the multiplier search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SearchParams {
@@ -112,11 +124,8 @@ pub fn search_multipliers(
     threads: Option<usize>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<DampingOutcome> {
-    // A factor below 1 would remove damping; beyond the scenario's damping-factor range the
-    // wheel is no longer a lightly damped structure.
-    let most = crate::scenario::ranges::DAMPING_FACTOR.hi;
-    Range::between(1.0, false, most, true, "").check("max_factor", params.max_factor)?;
-    Range::between(0.0, false, 1.0, false, "").check("target", params.target)?;
+    MAX_FACTOR.check("max_factor", params.max_factor)?;
+    TARGET.check("target", params.target)?;
     let before = occurrence_per_mode(scenario, cases, threads, progress)?;
     let mut runs = 1;
     let mut factors: Vec<DampingMultiplier> = Vec::new();

@@ -62,7 +62,8 @@ pub use case_model::{
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
 pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
 pub use damping_design::{
-    DampingOutcome, SearchParams, apply_multipliers, occurrence_per_mode, search_multipliers,
+    DampingOutcome, MAX_FACTOR, SearchParams, TARGET, apply_multipliers, occurrence_per_mode,
+    search_multipliers,
 };
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};

@@ -53,12 +53,8 @@ pub fn run(args: &Args) -> Result<()> {
     if args.modes.is_empty() != args.search {
         bail!("give either --mode HZ:FACTOR (one or more) or --search");
     }
-    if !(args.target > 0.0 && args.target < 1.0) {
-        bail!(
-            "--target: {} is outside the allowed range (0, 1)",
-            args.target
-        );
-    }
+    squeal_loop::TARGET.check("--target", args.target)?;
+    squeal_loop::MAX_FACTOR.check("--max-factor", args.max_factor)?;
     let modes = args
         .modes
         .iter()
