@@ -65,7 +65,8 @@ pub use case_model::{
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
 pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
 pub use damping_design::{
-    DampingOutcome, SearchParams, apply_multipliers, occurrence_per_mode, search_multipliers,
+    DampingOutcome, MAX_FACTOR, SearchParams, TARGET, apply_multipliers, occurrence_per_mode,
+    search_multipliers,
 };
 pub use damping_report::{DampingReport, DampingSearch, ModeFraction, UnreachableMode};
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
@@ -79,7 +80,7 @@ pub use open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
 };
 pub use provenance::{Provenance, nullable, sha256_hex};
-pub use study::{CaseRecord, Study};
+pub use study::{CaseRecord, MAX_THREADS, Study};
 pub use study_summary::{
     AnalysisSettings, FailedCase, ModeOccurrenceEntry, StudySummary, ToneSummary, UnstableEntry,
     UnstablePole,

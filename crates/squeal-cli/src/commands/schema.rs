@@ -3,7 +3,7 @@
 
 use crate::stdout;
 use anyhow::Result;
-use squeal_loop::scenario::{CreepInput, ScenarioFile};
+use squeal_loop::scenario::{creep_schema, scenario_schema};
 use squeal_loop::{DampingReport, StudySummary};
 use squeal_time::{CaseSummary, SimulateSummary};
 
@@ -31,8 +31,8 @@ enum Which {
 /// Prints the schema.
 pub fn run(args: &Args) -> Result<()> {
     let schema = match args.format {
-        Which::Scenario => schemars::schema_for!(ScenarioFile),
-        Which::Creep => schemars::schema_for!(CreepInput),
+        Which::Scenario => scenario_schema(),
+        Which::Creep => creep_schema(),
         Which::Summary => schemars::schema_for!(StudySummary),
         Which::Damping => schemars::schema_for!(DampingReport),
         Which::Simulate => schemars::schema_for!(SimulateSummary),

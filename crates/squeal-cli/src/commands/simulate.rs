@@ -11,8 +11,9 @@
 //! file records the scenario, its SHA-256, the program version and the seed.
 
 use crate::result_set::ResultSet;
-use crate::{plots, progress, scenario_source, stdout};
+use crate::{flags, plots, progress, scenario_source, stdout};
 use anyhow::{Context, Result, bail};
+use squeal_loop::scenario::ranges;
 use squeal_loop::{Study, StudySummary, analyse};
 use squeal_time::{
     CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
@@ -30,24 +31,25 @@ pub struct Args {
     /// One case of the scenario's Monte Carlo (0-based). Without --case, --cases or
     /// --from-sweep: the nominal case.
     #[arg(long, conflicts_with_all = ["cases", "from_sweep"])]
-    case: Option<usize>,
-    /// Several cases, comma-separated (e.g. `0,3,7`).
+    case: Option<i64>,
+    /// Several cases, comma-separated (e.g. `0,3,7`), each 0 to 9 999 999.
     #[arg(long, value_delimiter = ',', conflicts_with = "from_sweep")]
-    cases: Vec<usize>,
+    cases: Vec<i64>,
     /// The cases with possible squeal of a `squeal sweep` output folder (its summary.json,
     /// made from the same scenario: the hashes must agree; its seed is used).
     #[arg(long)]
     from_sweep: Option<PathBuf>,
-    /// At most this many cases from --from-sweep (the first, in case order).
+    /// At most this many cases from --from-sweep (the first, in case order), 1 to 10 000 000.
     #[arg(long, default_value_t = 20)]
-    max_cases: usize,
+    max_cases: i64,
     /// Seed (overrides the scenario's; the drawn cases depend on it).
     #[arg(long)]
     seed: Option<u64>,
-    /// Simulated time per case, s.
+    /// Simulated time per case, s, in (0, 1000] and at most 1e9 time steps.
     #[arg(long, default_value_t = 0.5)]
     duration: f64,
-    /// Time step, s (default: 1/(20 f_max) with the scenario's frequency_hz.max).
+    /// Time step, s (default: 1/(20 f_max) with the scenario's frequency_hz.max); at most
+    /// 1/(4 f_max) (and 0.01 s), so that the highest frequency analysed is resolved.
     #[arg(long)]
     time_step: Option<f64>,
     /// Use the loop's linearised contact law (K, H, k_H) instead of Hertz + FASTSIM.
@@ -90,14 +92,19 @@ fn selected_cases(
     sweep: Option<&(PathBuf, StudySummary)>,
 ) -> Result<Vec<Option<usize>>> {
     if let Some(c) = args.case {
-        return Ok(vec![Some(c)]);
+        return Ok(vec![Some(flags::whole("--case", c, &flags::CASE_INDEX)?)]);
     }
     if !args.cases.is_empty() {
-        return Ok(args.cases.iter().map(|&c| Some(c)).collect());
+        return args
+            .cases
+            .iter()
+            .map(|&c| flags::whole("--cases", c, &flags::CASE_INDEX).map(Some))
+            .collect();
     }
     let Some((path, summary)) = sweep else {
         return Ok(vec![None]);
     };
+    let max_cases = flags::whole("--max-cases", args.max_cases, &ranges::CASES)?;
     let hash = source.provenance(StudySummary::SCHEMA).scenario_sha256;
     if summary.provenance.scenario_sha256 != hash {
         bail!(
@@ -108,7 +115,7 @@ fn selected_cases(
         );
     }
     let mut cases = summary.squealing_cases();
-    cases.truncate(args.max_cases);
+    cases.truncate(max_cases);
     if cases.is_empty() {
         bail!(
             "--from-sweep: {} lists no case with possible squeal",
@@ -149,6 +156,7 @@ pub fn run(args: &Args) -> Result<()> {
     let mut set = args.input.results(&source)?;
     let f = scenario.file.frequency_hz;
     let study = Study::new(scenario)?;
+    study.check_nominal()?;
     let params = SimulationParams {
         duration_s: args.duration,
         time_step_s: args.time_step,

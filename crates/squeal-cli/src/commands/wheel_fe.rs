@@ -11,7 +11,9 @@ use wheel_fe::{Params, Progress, Section, solve_section};
 /// Arguments of `squeal wheel-fe`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Cross-section file (`squeal-wheel-section/1`; `-` reads standard input).
+    /// Cross-section file (`squeal-wheel-section/1`; `-` reads standard input). Its mesh
+    /// may have at most 20 000 elements (`mesh.element_size_mm` is refused before meshing
+    /// if finer).
     section: String,
     /// The modal model to write; the figures and `<stem>.manifest.json` go beside it. An
     /// existing file that no earlier run's manifest lists is refused unless --force.
@@ -20,7 +22,7 @@ pub struct Args {
     /// Overwrite `--out` even though no earlier run of wheel-fe wrote it.
     #[arg(long)]
     force: bool,
-    /// Highest natural frequency kept, Hz (overrides the section file's).
+    /// Highest natural frequency kept, Hz (overrides the section file's), in (0, 1e6].
     #[arg(long)]
     max_hz: Option<f64>,
 }

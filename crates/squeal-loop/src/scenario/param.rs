@@ -3,6 +3,7 @@
 //! `1.5`, `{"U": [lo, hi]}` (uniform), `{"N": [mean, sd]}` (normal), `{"LN": [mu, sigma]}`
 //! (log-normal: ln x is normal with mean mu and standard deviation sigma).
 
+use super::ranges::SUPPORT_SIGMAS;
 use crate::error::{Result, invalid};
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, LogNormal, Normal};
@@ -24,6 +25,22 @@ pub enum Param {
     Normal(f64, f64),
     /// Log-normal: ln x ~ N(mu, sigma).
     LogNormal(f64, f64),
+}
+
+/// A number as a message shows it: plain between 1e-4 and 1e7, else in exponent form
+/// (`1e308`, not three hundred digits).
+#[derive(Debug, Clone, Copy)]
+pub struct Compact(pub f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
 /// The allowed range of a leaf, with its unit, used both for fixed values, the support of
@@ -107,17 +124,7 @@ impl Range {
 
     /// `[0, inf) kN`-style text.
     pub fn describe(&self) -> String {
-        let num = |v: f64| {
-            if v.is_infinite() {
-                if v > 0.0 {
-                    "inf".to_owned()
-                } else {
-                    "-inf".to_owned()
-                }
-            } else {
-                format!("{v}")
-            }
-        };
+        let num = |v: f64| Compact(v).to_string();
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
@@ -140,7 +147,11 @@ impl Range {
         } else {
             Err(invalid(
                 path,
-                format!("{v} is outside the allowed range {}", self.describe()),
+                format!(
+                    "{} is outside the allowed range {}",
+                    Compact(v),
+                    self.describe()
+                ),
             ))
         }
     }
@@ -184,23 +195,21 @@ impl Param {
             }
             Self::Normal(mean, sd) => {
                 range.check(&format!("{path}.N[0]"), mean)?;
-                Range::non_negative(range.unit)
-                    .check(&format!("{path}.N[1]"), sd)
-                    .map(|_| ())
+                Range::non_negative(range.unit).check(&format!("{path}.N[1]"), sd)?;
+                let k = SUPPORT_SIGMAS;
+                support(path, "N", range, mean - k * sd, mean + k * sd)
             }
             Self::LogNormal(mu, sigma) => {
                 Range::any("").check(&format!("{path}.LN[0]"), mu)?;
                 Range::non_negative("").check(&format!("{path}.LN[1]"), sigma)?;
-                if !(range.lo <= 0.0 && range.hi.is_infinite()) {
-                    return Err(invalid(
-                        path,
-                        format!(
-                            "a log-normal draw can leave the allowed range {}",
-                            range.describe()
-                        ),
-                    ));
-                }
-                Ok(())
+                let k = SUPPORT_SIGMAS;
+                support(
+                    path,
+                    "LN",
+                    range,
+                    (mu - k * sigma).exp(),
+                    (mu + k * sigma).exp(),
+                )
             }
         }
     }
@@ -216,6 +225,22 @@ impl Param {
             }
         }
     }
+}
+
+/// Checks that a distribution's draws, within [`SUPPORT_SIGMAS`] standard deviations, stay
+/// inside `range` (an unbounded normal otherwise draws e.g. negative speeds now and then).
+fn support(path: &str, key: &str, range: &Range, lo: f64, hi: f64) -> Result<()> {
+    if range.contains(lo) && range.contains(hi) {
+        return Ok(());
+    }
+    Err(invalid(
+        format!("{path}.{key}"),
+        format!(
+            "draws reach [{lo:.6}, {hi:.6}] within {SUPPORT_SIGMAS} standard deviations, \
+             outside the allowed range {}",
+            range.describe()
+        ),
+    ))
 }
 
 impl Serialize for Param {
