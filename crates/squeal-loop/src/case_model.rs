@@ -15,7 +15,7 @@ use contact_fastsim::{
 use num_complex::Complex64 as C;
 use squeal_frames::{ContactPoint, congruence};
 use track_mobility::RailMobilityTable;
-use wheel_modal::{ContactModes, WheelModel};
+use wheel_modal::{ContactModes, ContactShapes, WheelModalError, WheelModel};
 
 /// One contact of a case, in SI units.
 #[derive(Debug, Clone)]
@@ -45,6 +45,8 @@ pub struct CaseInput {
     pub material: ContactMaterial,
     /// The contacts, in scenario order.
     pub contacts: Vec<ContactInput>,
+    /// How the wheel's mode shapes reach the contacts (`wheel.contact_shapes`).
+    pub wheel_shapes: ContactShapes,
 }
 
 /// Y = Y^W + Y^R + Y^C from the parts of [`CaseModel::mobility_parts`].
@@ -134,8 +136,15 @@ impl<'a> CaseModel<'a> {
             ));
         }
         let points: Vec<ContactPoint> = active.iter().map(|a| a.point).collect();
-        let wheel_modes = ContactModes::new(wheel, &points)
-            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
+        let wheel_modes =
+            ContactModes::with_shapes(wheel, &points, input.wheel_shapes).map_err(|e| {
+                // A contact the stored field does not reach is a matter of the method chosen.
+                let path = match e {
+                    WheelModalError::SectionField { .. } => "wheel.contact_shapes",
+                    _ => "wheel.modal_model",
+                };
+                crate::error::wheel_error(path)(e)
+            })?;
         let mut selectors = [[0.0; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
         for (k, p) in points.iter().enumerate() {
             for (r, row) in p.selector().iter().enumerate() {

@@ -399,9 +399,11 @@ impl WheelFeResult {
             .collect())
     }
 
-    /// The `squeal-wheel-modal/1` model at the nominal contact point: both members of every
-    /// n ≥ 1 pair, shapes `[ux, uy, uz, rx, ry, rz]` through
-    /// [`wheel_modal::modes_from_axisymmetric`].
+    /// The wheel modal model at the nominal contact point: both members of every n ≥ 1
+    /// pair, shapes `[ux, uy, uz, rx, ry, rz]` through
+    /// [`wheel_modal::modes_from_axisymmetric`], and the field on the boundary near the
+    /// point ([`WheelFeResult::section_field`]): a `squeal-wheel-modal/2` model, or version
+    /// 1 (point-0 shapes only) when the nominal point is not on the section boundary.
     pub fn wheel_model(&self) -> Result<WheelModel> {
         let [r, z] = self.contact_point;
         let ax = self.axisymmetric_modes_at(r, z)?;
@@ -414,6 +416,10 @@ impl WheelFeResult {
             message: e.to_string(),
         };
         let modes = modes_from_axisymmetric(&ax, &point).map_err(conv)?;
-        WheelModel::new(self.name.clone(), self.source.clone(), modes).map_err(conv)
+        let model = WheelModel::new(self.name.clone(), self.source.clone(), modes).map_err(conv)?;
+        match self.section_field()? {
+            Some(field) => model.with_section_field(field).map_err(conv),
+            None => Ok(model),
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! Axisymmetric finite elements with circumferential harmonic n for railway wheel
 //! cross-sections (steel or resilient: steel tyre, rubber layer, wheel centre), giving a
-//! `squeal-wheel-modal/1` model at the nominal contact point.
+//! `squeal-wheel-modal/2` model: shapes at the nominal contact point and the modes' field on
+//! the section boundary near it ([`WheelFeResult::section_field`]).
 //!
 //! # Model
 //! The wheel is a solid of revolution about z. Its displacement is expanded in Fourier
@@ -53,6 +54,7 @@
 mod analysis;
 mod assembly;
 mod axisymmetric;
+mod boundary_field;
 mod damping;
 mod eigen;
 mod error;
@@ -69,6 +71,7 @@ pub use analysis::{
 };
 pub use assembly::{Assembled, Coo, DofMap, Group, HubSupport, assemble};
 pub use axisymmetric::ElementParams;
+pub use boundary_field::FIELD_WINDOW_M;
 pub use damping::{DampingRule, MeasuredDamping, ModeForDamping};
 pub use eigen::{EigenSolver, LanczosParams};
 pub use error::{Result, WheelFeError};

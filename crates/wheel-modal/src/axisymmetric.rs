@@ -68,33 +68,64 @@ pub struct AxisymmetricPoint {
     pub axial_sign: f64,
 }
 
-/// Values at theta = 0 of the theta-factors of (u_r, u_th, u_z) and of their theta-derivatives.
-struct ThetaFactors {
-    g: [f64; 3],
-    dg: [f64; 3],
+/// The theta-factors `(g_r, g_th)` of a member at the angle `theta` (rad): the displacement
+/// is `(U_r g_r, U_th g_th, U_z g_r)` and the rotation `(W_r g_th, W_th g_r, W_z g_th)` (see
+/// [`rotation_amplitude`]). Cos member `(cos n th, sin n th)`, sin member
+/// `(sin n th, -cos n th)`, n = 0 (member null) `(1, 1)`.
+pub fn member_factors(n: u32, member: Option<Member>, theta_rad: f64) -> (f64, f64) {
+    let (s, c) = (f64::from(n) * theta_rad).sin_cos();
+    match member {
+        Some(Member::Cos) => (c, s),
+        Some(Member::Sin) => (s, -c),
+        None => (1.0, 1.0),
+    }
 }
 
-impl ThetaFactors {
-    fn of(n: u32, member: Option<Member>) -> Self {
-        let n = f64::from(n);
-        match member {
-            // (cos, sin, cos)(n th) and derivatives n (-sin, cos, -sin) at th = 0
-            Some(Member::Cos) => Self {
-                g: [1.0, 0.0, 1.0],
-                dg: [0.0, n, 0.0],
-            },
-            // (sin, -cos, sin)(n th) and derivatives n (cos, sin, cos) at th = 0
-            Some(Member::Sin) => Self {
-                g: [0.0, -1.0, 0.0],
-                dg: [n, 0.0, n],
-            },
-            // n = 0: no theta dependence
-            None => Self {
-                g: [1.0; 3],
-                dg: [0.0; 3],
-            },
-        }
-    }
+/// The rotation amplitudes `(W_r, W_th, W_z)` of harmonic n at a section point of radius
+/// `r` (m), from the displacement amplitudes and their r- and z-derivatives: half the curl
+/// (module documentation) with the theta-derivatives of the member factors taken out,
+/// ```text
+/// W_r  = -1/2 (n U_z / r + dU_th/dz)
+/// W_th =  1/2 (dU_r/dz - dU_z/dr)
+/// W_z  =  1/2 (U_th / r + dU_th/dr + n U_r / r)
+/// ```
+/// so that the rotation of a member is `(W_r g_th, W_th g_r, W_z g_th)` with the factors of
+/// [`member_factors`]: e.g. for the cos member `w_r = 1/2 (1/r du_z/dth - du_th/dz)
+/// = 1/2 (-n U_z / r - dU_th/dz) sin n th`. For n = 0 the terms in n vanish and the
+/// rotation is W itself.
+pub fn rotation_amplitude(
+    n: u32,
+    r: f64,
+    u: &[f64; 3],
+    d_dr: &[f64; 3],
+    d_dz: &[f64; 3],
+) -> [f64; 3] {
+    let n = f64::from(n);
+    [
+        -(0.5 * (n * u[2] / r + d_dz[1])),
+        0.5 * (d_dz[0] - d_dr[2]),
+        0.5 * (u[1] / r + d_dr[1] + n * u[0] / r),
+    ]
+}
+
+/// Displacement and rotation of one member at the angle `theta_rad`, in cylindrical
+/// components `[u_r, u_th, u_z, w_r, w_th, w_z]`.
+pub(crate) fn member_motion(
+    n: u32,
+    member: Option<Member>,
+    theta_rad: f64,
+    u: &[f64; 3],
+    w: &[f64; 3],
+) -> [f64; 6] {
+    let (gr, gt) = member_factors(n, member, theta_rad);
+    [
+        u[0] * gr,
+        u[1] * gt,
+        u[2] * gr,
+        w[0] * gt,
+        w[1] * gr,
+        w[2] * gt,
+    ]
 }
 
 /// The six point-0 components of one member (see the module documentation).
@@ -103,19 +134,16 @@ fn point_shape(
     member: Option<Member>,
     point: &AxisymmetricPoint,
 ) -> [f64; 6] {
-    let ThetaFactors { g, dg } = ThetaFactors::of(m.nodal_diameters, member);
-    let r = point.radius_m;
+    let w = rotation_amplitude(
+        m.nodal_diameters,
+        point.radius_m,
+        &m.amplitude,
+        &m.d_dr,
+        &m.d_dz,
+    );
+    let [ur, ut, uz, wr, wt, wz] = member_motion(m.nodal_diameters, member, 0.0, &m.amplitude, &w);
     let s = point.axial_sign;
-    // Index 0: r, 1: theta, 2: z components.
-    let u: [f64; 3] = std::array::from_fn(|c| m.amplitude[c] * g[c]);
-    let du_dth: [f64; 3] = std::array::from_fn(|c| m.amplitude[c] * dg[c]);
-    let du_dr: [f64; 3] = std::array::from_fn(|c| m.d_dr[c] * g[c]);
-    let du_dz: [f64; 3] = std::array::from_fn(|c| m.d_dz[c] * g[c]);
-    let w_r = 0.5 * (du_dth[2] / r - du_dz[1]);
-    let w_th = 0.5 * (du_dz[0] - du_dr[2]);
-    // 1/r d(r u_th)/dr = u_th / r + du_th/dr
-    let w_z = 0.5 * (u[1] / r + du_dr[1] - du_dth[0] / r);
-    [s * u[1], s * u[2], u[0], s * w_th, s * w_z, w_r]
+    [s * ut, s * uz, ur, s * wt, s * wz, wr]
 }
 
 fn check(

@@ -1,5 +1,18 @@
 //! Mode shapes transferred once to the contact points, and the fast contact-frame mobility.
 //!
+//! # Shapes at a contact ([`ContactShapes`])
+//! - `Rigid` (the paper's method, Sect. 3): the point-0 shape moved by a rigid translation
+//!   and rotation, `psi_km = S_k phi_m` with `S_k` = rows of `A_k T(r_k)`.
+//! - `Field` (a version 2 model): the FE displacement and rotation at the point of the
+//!   section boundary nearest the contact, at its angular position
+//!   ([`crate::SectionField`]: `phi = x / r_b`), in the wheel frame at point 0's axes,
+//!   then in the contact axes: `psi_km = S_k(0) q_m(r_k)` with `S_k(0)` the selector of the
+//!   contact's angle at zero offset. It follows the harmonic `cos n phi`, `sin n phi` of the
+//!   FE field where the rigid transfer keeps the point-0 values plus `omega x r`, and it
+//!   includes the deformation of the section between point 0 and the contact (the flange).
+//!   At zero offset both give the same shapes. The residual flexibility (a point-0 matrix)
+//!   is moved rigidly with either method.
+//!
 //! A rigid transfer is linear, so transferring the mobility matrix (docs/design.md, "The
 //! loop", step 1, `Y_kl = S_k Y_0 S_l^T` with `S_k` =
 //! [`squeal_frames::ContactPoint::selector`]) is the same as transferring every mode shape,
@@ -17,6 +30,8 @@
 
 use num_complex::Complex64;
 use squeal_frames::ContactPoint;
+
+use crate::section_field::MAX_BOUNDARY_DISTANCE_M;
 
 use crate::mobility::{TWO_PI, check_omega, modal_factor, undamped_resonance};
 use crate::{WheelModalError, WheelModel};
@@ -48,6 +63,27 @@ pub struct ContactModeShape {
     pub shape: [f64; MAX_DOFS],
 }
 
+/// How the mode shapes at the contacts are obtained (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ContactShapes {
+    /// Rigid transfer of the point-0 shapes (the paper's method; any model).
+    Rigid,
+    /// The FE field at each contact (a model with a section field, version 2).
+    Field,
+}
+
+impl ContactShapes {
+    /// The more accurate method the model allows: `Field` with a section field, else
+    /// `Rigid` (a version 1 model carries the point-0 shapes only).
+    pub fn best_for(model: &WheelModel) -> Self {
+        if model.section_field().is_some() {
+            Self::Field
+        } else {
+            Self::Rigid
+        }
+    }
+}
+
 /// The modes of a wheel transferred to one or two contact points (one case).
 #[derive(Debug, Clone)]
 pub struct ContactModes {
@@ -65,10 +101,72 @@ pub struct ContactModes {
     residual: Option<[[f64; MAX_DOFS]; MAX_DOFS]>,
 }
 
+/// Per mode, the contact DOFs of the FE field at every contact: the wheel-frame motion at
+/// the boundary point ([`crate::SectionField::motion`]) seen in the contact's axes, through
+/// the selector of a contact at zero offset (rows of `A_k`).
+fn field_shapes(
+    model: &WheelModel,
+    contacts: &[ContactPoint],
+) -> Result<Vec<[f64; MAX_DOFS]>, WheelModalError> {
+    let field = model
+        .section_field()
+        .ok_or_else(|| WheelModalError::SectionField {
+            field: "section_field".into(),
+            message: "the model has none (a squeal-wheel-modal/1 file); allowed: contact shapes \"rigid\", or a version 2 model".into(),
+        })?;
+    let mut points = Vec::with_capacity(contacts.len());
+    for (k, c) in contacts.iter().enumerate() {
+        let p = field.locate(c.position_m);
+        if p.distance_m > MAX_BOUNDARY_DISTANCE_M {
+            return Err(WheelModalError::SectionField {
+                field: format!("contacts[{k}]"),
+                message: format!(
+                    "its section point lies {:.1} mm from the nearest stored boundary point (r, z) = ({:.1}, {:.1}) mm; allowed: within {} mm",
+                    p.distance_m * 1e3,
+                    p.section_m[0] * 1e3,
+                    p.section_m[1] * 1e3,
+                    MAX_BOUNDARY_DISTANCE_M * 1e3
+                ),
+            });
+        }
+        points.push((p, ContactPoint::new([0.0; 3], c.angle_rad).selector()));
+    }
+    Ok(model
+        .modes()
+        .iter()
+        .enumerate()
+        .map(|(m, mode)| {
+            let mut psi = [0.0; MAX_DOFS];
+            // Every mode has a harmonic field once the model has a section field.
+            if let Some(h) = model.harmonic_field(m) {
+                for (k, (p, selector)) in points.iter().enumerate() {
+                    let q = field.motion(h, mode, p);
+                    for (r, row) in selector.iter().enumerate() {
+                        psi[4 * k + r] = row.iter().zip(&q).map(|(s, v)| s * v).sum();
+                    }
+                }
+            }
+            psi
+        })
+        .collect())
+}
+
 impl ContactModes {
     /// Transfers the modes of `model` to the contact points (1 or 2; positions in m relative
-    /// to point 0, each component smaller than 1 m in magnitude; angles in rad).
+    /// to point 0, each component smaller than 1 m in magnitude; angles in rad) by rigid
+    /// transfer: `ContactModes::with_shapes(model, contacts, ContactShapes::Rigid)`.
     pub fn new(model: &WheelModel, contacts: &[ContactPoint]) -> Result<Self, WheelModalError> {
+        Self::with_shapes(model, contacts, ContactShapes::Rigid)
+    }
+
+    /// The shapes at the contact points by `method`. `Field` needs a model with a section
+    /// field and every contact within [`MAX_BOUNDARY_DISTANCE_M`] of its boundary
+    /// (errors [`WheelModalError::SectionField`] otherwise).
+    pub fn with_shapes(
+        model: &WheelModel,
+        contacts: &[ContactPoint],
+        method: ContactShapes,
+    ) -> Result<Self, WheelModalError> {
         if !(1..=2).contains(&contacts.len()) {
             return Err(WheelModalError::ContactCount {
                 count: contacts.len(),
@@ -102,6 +200,10 @@ impl ContactModes {
         let selectors: Vec<_> = contacts.iter().map(ContactPoint::selector).collect();
         // Stacked selector rows, one per contact DOF.
         let rows: Vec<[f64; 6]> = selectors.iter().flatten().copied().collect();
+        let field_shapes = match method {
+            ContactShapes::Rigid => None,
+            ContactShapes::Field => Some(field_shapes(model, contacts)?),
+        };
         let pairs: Vec<(usize, usize)> = (0..dofs)
             .flat_map(|i| (i..dofs).map(move |j| (i, j)))
             .collect();
@@ -111,10 +213,15 @@ impl ContactModes {
         let mut pole_omega: Vec<f64> = Vec::new();
         let mut pole_two_zeta_omega: Vec<f64> = Vec::new();
         let mut products: Vec<f64> = Vec::new();
-        for mode in model.modes() {
+        for (m, mode) in model.modes().iter().enumerate() {
             let mut psi = [0.0; MAX_DOFS];
-            for (i, row) in rows.iter().enumerate() {
-                psi[i] = row.iter().zip(&mode.shape).map(|(s, p)| s * p).sum();
+            match &field_shapes {
+                None => {
+                    for (i, row) in rows.iter().enumerate() {
+                        psi[i] = row.iter().zip(&mode.shape).map(|(s, p)| s * p).sum();
+                    }
+                }
+                Some(shapes) => psi = shapes[m],
             }
             let omega = TWO_PI * mode.frequency_hz;
             let two_zeta_omega = 2.0 * mode.damping_ratio * omega;

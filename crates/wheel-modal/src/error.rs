@@ -25,7 +25,9 @@ pub enum WheelModalError {
         message: String,
     },
     /// The `schema` key does not name this format.
-    #[error("schema: {found:?} is not supported; allowed: \"squeal-wheel-modal/1\"")]
+    #[error(
+        "schema: {found:?} is not supported; allowed: \"squeal-wheel-modal/1\" or \"squeal-wheel-modal/2\""
+    )]
     Schema {
         /// The value found in the file.
         found: String,
@@ -163,6 +165,14 @@ pub enum WheelModalError {
         frequency_hz: f64,
         /// Its damping ratio (0, or small enough for the peak to overflow).
         damping_ratio: f64,
+    },
+    /// A rule of the `section_field` of a version 2 file, or a contact too far from it.
+    #[error("{field}: {message}")]
+    SectionField {
+        /// JSON path of the offending field (or `contacts[k]`).
+        field: String,
+        /// What is wrong and what is allowed.
+        message: String,
     },
     /// A field of an axisymmetric (FE) mode given to the converter is out of range.
     #[error("axisymmetric mode {mode}: {field} = {value} is not allowed; allowed: {allowed}")]

@@ -85,13 +85,20 @@ mod error;
 mod mobility;
 mod modal_model;
 mod residual;
+mod section_field;
 
-pub use axisymmetric::{AxisymmetricMode, AxisymmetricPoint, modes_from_axisymmetric};
-pub use contact_modes::{ContactMatrix, ContactModeShape, ContactModes};
+pub use axisymmetric::{
+    AxisymmetricMode, AxisymmetricPoint, member_factors, modes_from_axisymmetric,
+    rotation_amplitude,
+};
+pub use contact_modes::{ContactMatrix, ContactModeShape, ContactModes, ContactShapes};
 pub use damping::DampingEditParams;
 pub use error::WheelModalError;
 pub use mobility::{MAX_OMEGA_RAD_S, PointMobility};
 pub use modal_model::{
     DEGENERATE_RELATIVE_TOLERANCE, Family, MAX_FREQUENCY_HZ, MAX_SHAPE, Member, Mode, SCHEMA,
-    WheelModel,
+    SCHEMA_V2, WheelModel,
+};
+pub use section_field::{
+    FieldPoint, HarmonicField, MAX_BOUNDARY_DISTANCE_M, NOMINAL_RELATIVE_TOLERANCE, SectionField,
 };

@@ -1,4 +1,4 @@
-//! The wheel modal model and its file format `squeal-wheel-modal/1`.
+//! The wheel modal model and its file formats `squeal-wheel-modal/1` and `/2`.
 //!
 //! A model is a list of modes, each with its natural frequency, modal damping ratio, a
 //! family label, its number of nodal diameters n, for n >= 1 which member of the
@@ -6,6 +6,10 @@
 //! point 0: `[ux, uy, uz, rx, ry, rz]` in m/sqrt(kg) and rad/(m sqrt(kg)), wheel frame
 //! (x forward, y lateral, z down; docs/design.md). An optional residual flexibility matrix at
 //! point 0 stands for the modes above the modal band (added to the mobility as `i w C`).
+//!
+//! Version 2 adds `section_field`: the FE field of every mode on part of the section
+//! boundary ([`SectionField`]), from which the shapes at the real contact points follow
+//! (`crate::ContactShapes::Field`). A model without it is written as version 1.
 //!
 //! Every constructor validates, so a [`WheelModel`] in hand is always a valid one.
 
@@ -17,9 +21,14 @@ use squeal_frames::{Mat6, POINT_DOF_NAMES};
 
 use crate::WheelModalError;
 use crate::residual::check_residual_flexibility;
+use crate::section_field::SectionField;
 
-/// The value of the `schema` key of a wheel modal model file.
+/// The value of the `schema` key of a version 1 wheel modal model file (shapes at point 0
+/// only); also the version written for a model without a section field.
 pub const SCHEMA: &str = "squeal-wheel-modal/1";
+
+/// The value of the `schema` key of a version 2 file: version 1 plus `section_field`.
+pub const SCHEMA_V2: &str = "squeal-wheel-modal/2";
 
 /// Relative distance in frequency within which two modes count as one degenerate pair (or
 /// as "the modes nearest a frequency" in a damping edit): `|f1 - f2| <= 1e-6 max(f1, f2)`.
@@ -97,7 +106,8 @@ pub struct Mode {
     pub shape: [f64; 6],
 }
 
-/// The on-disk form: exactly the keys of `squeal-wheel-modal/1`.
+/// The on-disk form: exactly the keys of `squeal-wheel-modal/1`, plus `section_field` in
+/// version 2.
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct WheelModelFile {
@@ -107,6 +117,8 @@ struct WheelModelFile {
     modes: Vec<Mode>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     residual_flexibility_m_per_n: Option<Mat6<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    section_field: Option<SectionField>,
 }
 
 /// A validated wheel modal model.
@@ -121,6 +133,8 @@ pub struct WheelModel {
     source: String,
     modes: Vec<Mode>,
     residual: Option<Mat6<f64>>,
+    /// The section field and, per mode, the index of its harmonic field.
+    field: Option<(SectionField, Vec<usize>)>,
 }
 
 impl WheelModel {
@@ -136,9 +150,32 @@ impl WheelModel {
             source: source.into(),
             modes,
             residual: None,
+            field: None,
         };
         model.validate()?;
         Ok(model)
+    }
+
+    /// The same model with the FE field of its modes on the section boundary (a version 2
+    /// model), checked against the modes: every mode in exactly one harmonic field, the
+    /// members of a pair together, and the field at the nominal point equal to every
+    /// `shape` (docs/wheel-modal.md lists the rules).
+    pub fn with_section_field(mut self, field: SectionField) -> Result<Self, WheelModalError> {
+        let of_mode = field.harmonic_of_modes(&self.modes)?;
+        self.field = Some((field, of_mode));
+        Ok(self)
+    }
+
+    /// The section field, if the model has one (version 2).
+    pub fn section_field(&self) -> Option<&SectionField> {
+        self.field.as_ref().map(|(f, _)| f)
+    }
+
+    /// The harmonic field of mode `index`, if the model has a section field.
+    pub fn harmonic_field(&self, index: usize) -> Option<&crate::HarmonicField> {
+        self.field
+            .as_ref()
+            .and_then(|(f, of)| of.get(index).map(|&h| &f.harmonics[h]))
     }
 
     /// The same model with a residual flexibility matrix at point 0 (SI: m/N, m/(N m) = 1/N,
@@ -199,11 +236,13 @@ impl WheelModel {
         Ok(())
     }
 
-    /// Reads a model from a JSON value (e.g. a model embedded in a scenario). Unknown keys,
-    /// a wrong `schema` and every rule of [`WheelModel::validate`] are errors.
+    /// Reads a model from a JSON value (e.g. a model embedded in a scenario), version 1 or
+    /// 2. Unknown keys, a wrong `schema`, a `section_field` in version 1 or none in version 2,
+    /// and every rule of [`WheelModel::validate`] and [`WheelModel::with_section_field`] are
+    /// errors.
     pub fn from_json_value(value: &Value) -> Result<Self, WheelModalError> {
         match value.get("schema") {
-            Some(Value::String(s)) if s == SCHEMA => {}
+            Some(Value::String(s)) if s == SCHEMA || s == SCHEMA_V2 => {}
             Some(Value::String(s)) => return Err(WheelModalError::Schema { found: s.clone() }),
             Some(other) => {
                 return Err(WheelModalError::Schema {
@@ -223,14 +262,29 @@ impl WheelModel {
                 path: e.path().to_string(),
                 message: e.into_inner().to_string(),
             })?;
+        let version2 = file.schema == SCHEMA_V2;
+        if version2 != file.section_field.is_some() {
+            return Err(WheelModalError::Json {
+                path: "section_field".into(),
+                message: format!(
+                    "{} in a \"{}\" file; allowed: present exactly in \"{SCHEMA_V2}\"",
+                    if version2 { "missing" } else { "present" },
+                    file.schema
+                ),
+            });
+        }
         let model = Self {
             name: file.name,
             source: file.source,
             modes: file.modes,
             residual: file.residual_flexibility_m_per_n,
+            field: None,
         };
         model.validate()?;
-        Ok(model)
+        match file.section_field {
+            Some(field) => model.with_section_field(field),
+            None => Ok(model),
+        }
     }
 
     /// Reads a model from JSON text.
@@ -253,20 +307,24 @@ impl WheelModel {
 
     /// The model as a JSON value in the file format.
     pub fn to_json_value(&self) -> Value {
+        let field = self.section_field().cloned();
         let file = WheelModelFile {
-            schema: SCHEMA.to_string(),
+            schema: if field.is_some() { SCHEMA_V2 } else { SCHEMA }.to_string(),
             name: self.name.clone(),
             source: self.source.clone(),
             modes: self.modes.clone(),
             residual_flexibility_m_per_n: self.residual,
+            section_field: field,
         };
         // Serialising plain structs of strings and finite numbers cannot fail.
         serde_json::to_value(file).unwrap_or(Value::Null)
     }
 
-    /// The model as pretty-printed JSON text (a trailing newline included).
+    /// The model as pretty-printed JSON text (a trailing newline included), every array
+    /// of numbers on one line (a shape, a node, a field).
     pub fn to_json_string(&self) -> String {
-        let mut text = serde_json::to_string_pretty(&self.to_json_value()).unwrap_or_default();
+        let pretty = serde_json::to_string_pretty(&self.to_json_value()).unwrap_or_default();
+        let mut text = numbers_on_one_line(&pretty);
         text.push('\n');
         text
     }
@@ -371,4 +429,55 @@ fn check_pairs(modes: &[Mode]) -> Result<(), WheelModalError> {
         }
     }
     Ok(())
+}
+
+/// Pretty JSON with every array that holds no object and no string (numbers, `null`s and
+/// arrays of them) joined onto one line: `[\n  1.0,\n  2.0\n]` becomes `[1.0, 2.0]`.
+fn numbers_on_one_line(pretty: &str) -> String {
+    let bytes = pretty.as_bytes();
+    let mut out = String::with_capacity(pretty.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'[' {
+            // The matching bracket, unless an object or a string comes first.
+            let mut depth = 0;
+            let mut end = None;
+            for (j, &b) in bytes.iter().enumerate().skip(i) {
+                match b {
+                    b'[' => depth += 1,
+                    b']' => {
+                        depth -= 1;
+                        if depth == 0 {
+                            end = Some(j);
+                            break;
+                        }
+                    }
+                    b'{' | b'"' => break,
+                    _ => {}
+                }
+            }
+            if let Some(j) = end {
+                let inner: String = pretty[i..=j]
+                    .split_whitespace()
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                out.push_str(&inner.replace("[ ", "[").replace(" ]", "]"));
+                i = j + 1;
+                continue;
+            }
+        }
+        // Strings hold no brackets that matter here except inside quotes: copy them whole.
+        if bytes[i] == b'"' {
+            let mut j = i + 1;
+            while j < bytes.len() && bytes[j] != b'"' {
+                j += if bytes[j] == b'\\' { 2 } else { 1 };
+            }
+            out.push_str(&pretty[i..=j.min(bytes.len() - 1)]);
+            i = j + 1;
+            continue;
+        }
+        out.push(bytes[i] as char);
+        i += 1;
+    }
+    out
 }

@@ -267,12 +267,17 @@ fn unknown_keys_wrong_types_and_schema_are_reported_with_their_path() {
     assert_eq!(path, "schema");
     assert!(msg.contains(SCHEMA), "{msg}");
 
-    let (e, msg) = error_of(|v| v["schema"] = json!("squeal-wheel-modal/2"));
+    let (e, msg) = error_of(|v| v["schema"] = json!("squeal-wheel-modal/3"));
     assert!(matches!(e, WheelModalError::Schema { .. }));
     assert!(
-        msg.contains("squeal-wheel-modal/2") && msg.contains("allowed: \"squeal-wheel-modal/1\""),
+        msg.contains("squeal-wheel-modal/3")
+            && msg.contains("allowed: \"squeal-wheel-modal/1\" or \"squeal-wheel-modal/2\""),
         "{msg}"
     );
+    // Version 2 without its section field.
+    let (path, msg) = json_err(Box::new(|v| v["schema"] = json!("squeal-wheel-modal/2")));
+    assert_eq!(path, "section_field");
+    assert!(msg.contains("missing"), "{msg}");
     let (e, _) = error_of(|v| v["schema"] = json!(1));
     assert!(matches!(e, WheelModalError::Schema { .. }));
 

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use squeal_frames::ContactPoint;
 use std::path::{Path, PathBuf};
 use track_mobility::TrackConfig;
-use wheel_modal::{WheelModalError, WheelModel};
+use wheel_modal::{ContactShapes, WheelModalError, WheelModel};
 
 /// The schema tag of scenario files.
 pub const SCENARIO_SCHEMA: &str = "squeal-scenario/1";
@@ -69,6 +69,23 @@ pub struct WheelSpec {
     /// Multiply the damping ratio of the mode(s) nearest `mode_hz` by `factor`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub damping_multipliers: Vec<DampingMultiplier>,
+    /// How the mode shapes reach the contacts: `"rigid"`, the paper's rigid transfer of the
+    /// point-0 shapes, or `"field"`, the FE displacement and rotation at each contact (the
+    /// nearest point of the section boundary, at the angle x / r of its forward offset; needs
+    /// a `squeal-wheel-modal/2` model). Default: `"field"` when the model carries the section
+    /// field (version 2), `"rigid"` for a version 1 model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_shapes: Option<ContactShapesSpec>,
+}
+
+/// `wheel.contact_shapes` of a scenario (see [`WheelSpec::contact_shapes`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum ContactShapesSpec {
+    /// Rigid transfer from point 0 (the paper's method).
+    Rigid,
+    /// The FE field at each contact (a version 2 wheel model).
+    Field,
 }
 
 /// Where the wheel's modal model comes from.
@@ -260,6 +277,14 @@ impl Scenario {
                 .scale_damping_near(d.mode_hz, d.factor, &Default::default())
                 .map_err(wheel_error(path))?;
         }
+        if file.wheel.contact_shapes == Some(ContactShapesSpec::Field)
+            && wheel.section_field().is_none()
+        {
+            return Err(invalid(
+                "wheel.contact_shapes",
+                "\"field\" needs a wheel model with a section field (squeal-wheel-modal/2); allowed: \"rigid\" for this model, or leave it out",
+            ));
+        }
         let track = file.track.resolved()?;
         let analysis = file.analysis.resolve()?;
         let scenario = Self {
@@ -284,6 +309,16 @@ impl Scenario {
                 .map_err(wheel_error(path))?;
         }
         Ok(s)
+    }
+
+    /// How the wheel's shapes reach the contacts: `wheel.contact_shapes`, or by default the
+    /// more accurate method the model allows ([`ContactShapes::best_for`]).
+    pub fn contact_shapes(&self) -> ContactShapes {
+        match self.file.wheel.contact_shapes {
+            Some(ContactShapesSpec::Rigid) => ContactShapes::Rigid,
+            Some(ContactShapesSpec::Field) => ContactShapes::Field,
+            None => ContactShapes::best_for(&self.wheel),
+        }
     }
 
     /// The nominal case: every distribution at its mean.
@@ -318,6 +353,7 @@ impl Scenario {
                 speed_m_s,
                 material,
                 contacts,
+                wheel_shapes: self.contact_shapes(),
             },
             r.drawn,
         ))

@@ -16,8 +16,8 @@ pub use contact::{
 };
 pub use creep_input::{CreepInput, CreepProblem};
 pub use file::{
-    AnalysisSpec, ContactSpec, DampingMultiplier, Drawn, FrequencyRange, ModalModelSpec,
-    SCENARIO_SCHEMA, Scenario, ScenarioFile, WheelSpec, case_stream,
+    AnalysisSpec, ContactShapesSpec, ContactSpec, DampingMultiplier, Drawn, FrequencyRange,
+    ModalModelSpec, SCENARIO_SCHEMA, Scenario, ScenarioFile, WheelSpec, case_stream,
 };
 pub use param::{Param, Range};
 pub use sampler::{Draw, FixedOnly, Nominal, Sampler, Validate};
