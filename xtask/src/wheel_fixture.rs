@@ -283,6 +283,80 @@ fn compare(root: &Path, json: &str, output: &str) -> Result<()> {
             }
         }
     }
+    compare_field(&fresh, &committed, output)?;
     println!("{output}: {} modes verified", a.len());
+    Ok(())
+}
+
+/// The `schema` and the `section_field` of a version 2 file: the same boundary nodes and
+/// edges (nodes within 1e-9 m), the same harmonics and modes, every displacement and
+/// rotation amplitude within 1e-3 of the largest of its kind.
+fn compare_field(
+    fresh: &serde_json::Value,
+    committed: &serde_json::Value,
+    output: &str,
+) -> Result<()> {
+    if fresh["schema"] != committed["schema"] {
+        bail!(
+            "{output}: schema {} committed, {} regenerated",
+            committed["schema"],
+            fresh["schema"]
+        );
+    }
+    let (a, b) = (&fresh["section_field"], &committed["section_field"]);
+    for key in ["axial_sign", "edges"] {
+        if a[key] != b[key] {
+            bail!("{output}: section_field.{key} differs from the regenerated one");
+        }
+    }
+    let numbers = |v: &serde_json::Value| -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut stack = vec![v];
+        while let Some(v) = stack.pop() {
+            match v {
+                serde_json::Value::Array(items) => stack.extend(items.iter().rev()),
+                other => out.push(other.as_f64().unwrap_or(f64::NAN)),
+            }
+        }
+        out
+    };
+    let points = |v: &serde_json::Value| {
+        let mut p = numbers(&v["nodes_m"]);
+        p.extend(numbers(&v["nominal_point_m"]));
+        p
+    };
+    let (pa, pb) = (points(a), points(b));
+    if pa.len() != pb.len() || pa.iter().zip(&pb).any(|(p, q)| !within(*p, *q, 1e-9)) {
+        bail!("{output}: section_field nodes differ from the regenerated ones");
+    }
+    let harmonics = |v: &serde_json::Value| v["harmonics"].as_array().cloned().unwrap_or_default();
+    let (ha, hb) = (harmonics(a), harmonics(b));
+    if ha.len() != hb.len() {
+        bail!(
+            "{output}: section_field: {} harmonics committed, {} regenerated",
+            hb.len(),
+            ha.len()
+        );
+    }
+    for kind in ["displacement", "rotation"] {
+        let all = |h: &[serde_json::Value]| -> Vec<f64> {
+            h.iter().flat_map(|f| numbers(&f[kind])).collect()
+        };
+        let (xa, xb) = (all(&ha), all(&hb));
+        let scale = xa.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if xa.len() != xb.len()
+            || xa
+                .iter()
+                .zip(&xb)
+                .any(|(p, q)| !within(*p, *q, 1e-3 * scale))
+        {
+            bail!(
+                "{output}: section_field {kind} differs from the regenerated one by more than 1e-3 of its largest value"
+            );
+        }
+    }
+    if ha.iter().zip(&hb).any(|(x, y)| x["modes"] != y["modes"]) {
+        bail!("{output}: section_field harmonics belong to other modes than regenerated");
+    }
     Ok(())
 }

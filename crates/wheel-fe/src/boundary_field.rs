@@ -28,6 +28,11 @@ const ON_BOUNDARY_M: f64 = 1e-7;
 
 type Edge = [[f64; 2]; 3];
 
+/// The same mesh node: coordinates copied from one node are equal bit for bit.
+fn same_node(a: [f64; 2], b: [f64; 2]) -> bool {
+    a.map(f64::to_bits) == b.map(f64::to_bits)
+}
+
 fn midpoint(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
 }
@@ -57,7 +62,7 @@ fn edges_near(result: &WheelFeResult, p0: [f64; 2]) -> Option<Vec<Edge>> {
         .map(|(node, _)| node);
     match snap {
         Some(node) => {
-            for p in edges.iter_mut().flatten().filter(|p| **p == node) {
+            for p in edges.iter_mut().flatten().filter(|p| same_node(**p, node)) {
                 *p = p0;
             }
         }
@@ -79,7 +84,7 @@ impl WheelFeResult {
             return Ok(None);
         };
         let mut nodes_m: Vec<[f64; 2]> = Vec::new();
-        let mut index = |p: [f64; 2]| match nodes_m.iter().position(|q| *q == p) {
+        let mut index = |p: [f64; 2]| match nodes_m.iter().position(|q| same_node(*q, p)) {
             Some(i) => i,
             None => {
                 nodes_m.push(p);

@@ -219,7 +219,9 @@ impl SectionField {
                     ),
                 ));
             }
-            if self.nodes_m[edge[0]] == self.nodes_m[edge[2]] {
+            let (a, b) = (self.nodes_m[edge[0]], self.nodes_m[edge[2]]);
+            let has_length = (a[0] - b[0]).hypot(a[1] - b[1]) > 0.0;
+            if !has_length {
                 return Err(invalid(
                     field,
                     "end nodes at the same point; allowed: an edge of non-zero length",
@@ -319,7 +321,8 @@ impl SectionField {
             let at = self.motion(&self.harmonics[h], mode, &nominal);
             let scale = mode.shape.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let tol = NOMINAL_RELATIVE_TOLERANCE * scale;
-            if let Some(c) = (0..6).find(|&c| !((at[c] - mode.shape[c]).abs() <= tol)) {
+            let agrees = |c: usize| (at[c] - mode.shape[c]).abs() <= tol; // false for NaN
+            if let Some(c) = (0..6).find(|&c| !agrees(c)) {
                 return Err(invalid(
                     format!("section_field.harmonics[{h}]"),
                     format!(
