@@ -1,4 +1,4 @@
-//! Wheel modal model: the `squeal-wheel-modal/1` file format, mobility synthesis at the
+//! Wheel modal model: the `squeal-wheel-modal/1` and `/2` file formats, mobility synthesis at the
 //! nominal contact point 0, transfer of the mode shapes to the contact points, damping
 //! edits, and the conversion of axisymmetric FE modes to point-0 shapes.
 //!
@@ -22,7 +22,7 @@
 //! reconstruction"). Every driving-point mobility has `Re >= 0` and `Re Y` is positive
 //! semidefinite (passivity); Y is symmetric (reciprocity).
 //!
-//! - [`WheelModel`]: the validated model, read from / written to `squeal-wheel-modal/1`.
+//! - [`WheelModel`]: the validated model, read from / written to `squeal-wheel-modal/1` or `/2`.
 //! - [`PointMobility`]: the 6x6 at point 0 (plain, the reference).
 //! - [`ContactModes`]: shapes transferred once per case, the (4 nc)x(4 nc) contact-frame
 //!   mobility in about one microsecond per frequency, and the modal form (w_m, zeta_m,

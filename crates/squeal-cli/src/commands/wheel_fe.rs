@@ -1,5 +1,6 @@
 //! `squeal wheel-fe SECTION.json --out wheel.json`: the axisymmetric FE model of a wheel
-//! cross-section, written as a `squeal-wheel-modal/1` model.
+//! cross-section, written as a `squeal-wheel-modal/2` model (version 1 when the
+//! nominal contact point is not on the section boundary).
 
 use crate::{input, plots, progress};
 use anyhow::{Context, Result};

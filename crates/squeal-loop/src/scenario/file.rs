@@ -64,7 +64,7 @@ pub struct FrequencyRange {
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WheelSpec {
-    /// Path to a `squeal-wheel-modal/1` file (relative to the scenario) or the model inline.
+    /// Path to a `squeal-wheel-modal/1` or `/2` file (relative to the scenario) or the model inline.
     pub modal_model: ModalModelSpec,
     /// Multiply the damping ratio of the mode(s) nearest `mode_hz` by `factor`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
