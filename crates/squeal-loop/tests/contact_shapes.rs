@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{flange_back, load, mode, scenario, tread};
+use common::{load, mode, scenario, tread};
 use serde_json::{Value, json};
 use squeal_loop::scenario::Scenario;
 use squeal_loop::{CaseModel, LoopError};
