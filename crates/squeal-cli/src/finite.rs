@@ -218,8 +218,10 @@ impl ser::SerializeTupleVariant for FiniteWalker {
 impl ser::SerializeMap for FiniteWalker {
     type Ok = ();
     type Error = NotFinite;
-    fn serialize_key<T: Serialize + ?Sized>(&mut self, _: &T) -> Result<(), NotFinite> {
-        Ok(())
+    /// The key is walked too: `serde_path_to_error` captures it for the path only when the
+    /// wrapped serializer serializes it (a flattened struct's fields are map entries).
+    fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> Result<(), NotFinite> {
+        k.serialize(FiniteWalker)
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
         v.serialize(FiniteWalker)

@@ -33,6 +33,19 @@ pub fn emit(text: &str) -> Result<()> {
     }
 }
 
+/// Writes `value` as pretty JSON (one trailing newline), refusing a NaN or infinity with an
+/// error naming its field, as the result files do.
+pub fn emit_json<T: serde::Serialize + ?Sized>(value: &T) -> Result<()> {
+    check_finite(value)?;
+    emit(&(serde_json::to_string_pretty(value)? + "\n"))
+}
+
+/// Refuses a record with a NaN or infinity, naming its field, before anything of it is
+/// written to standard output (as JSON or as a table made from it).
+pub fn check_finite<T: serde::Serialize + ?Sized>(value: &T) -> Result<()> {
+    crate::finite::check_json(value).map_err(|e| anyhow::anyhow!("standard output: {e}"))
+}
+
 /// Writes one line to standard error; a failure is ignored (no reader, nothing to tell).
 pub fn note_line(text: &str) {
     let mut err = std::io::stderr().lock();

@@ -3,9 +3,9 @@
 
 use crate::{plots, progress, scenario_source, stdout};
 use anyhow::Result;
-use serde_json::json;
+use serde::Serialize;
 use squeal_loop::scenario::Range;
-use squeal_loop::{Study, analyse, loci};
+use squeal_loop::{Provenance, Study, analyse, loci};
 use std::fmt::Write as _;
 
 /// Most grid frequencies: 200 000 samples of six eigenvalues are ~20 MB in memory and
@@ -91,20 +91,22 @@ pub fn run(args: &Args) -> Result<()> {
         }
     }
     set.write_csv("loci.csv", &csv)?;
-    let crossings: Vec<_> = analysis
-        .unstable
-        .iter()
-        .map(|u| json!({ "frequency_hz": u.frequency_hz, "re_lambda": u.re_lambda, "sense": u.sense, "mode_hz": u.mode.map(|m| m.frequency_hz) }))
-        .collect();
-    let meta = source.record(
-        "squeal-loci/1",
-        json!({
-        "case": case,
-        "frequency_hz": [lo, hi],
-        "points": samples.len(),
-        "crossings": crossings,
-        }),
-    )?;
+    let meta = LociRecord {
+        provenance: source.provenance("squeal-loci/1"),
+        case,
+        frequency_hz: [lo, hi],
+        points: samples.len(),
+        crossings: analysis
+            .unstable
+            .iter()
+            .map(|u| Crossing {
+                frequency_hz: u.frequency_hz,
+                re_lambda: u.re_lambda,
+                sense: u.sense,
+                mode_hz: u.mode.map(|m| m.frequency_hz),
+            })
+            .collect(),
+    };
     set.write_json("loci.json", &meta)?;
     let title = format!(
         "{}, {}",
@@ -130,4 +132,49 @@ pub fn run(args: &Args) -> Result<()> {
         args.input.out.join("loci.csv").display()
     );
     Ok(())
+}
+
+/// `loci.json` (format `squeal-loci/1`): the run's provenance, case, band and the crossings
+/// of the real axis beyond +1.
+#[derive(Serialize)]
+struct LociRecord {
+    #[serde(flatten)]
+    provenance: Provenance,
+    case: Option<usize>,
+    frequency_hz: [f64; 2],
+    points: usize,
+    crossings: Vec<Crossing>,
+}
+
+/// One crossing: frequency, Re λ, sense (+1 destabilising) and the dominant wheel mode.
+#[derive(Serialize)]
+struct Crossing {
+    frequency_hz: f64,
+    re_lambda: f64,
+    sense: i8,
+    mode_hz: Option<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_crossing_with_a_nan_is_refused_naming_the_field() {
+        let record = |re_lambda| LociRecord {
+            provenance: Provenance::new("squeal-loci/1", "test", "-", b"", "0", 1),
+            case: Some(3),
+            frequency_hz: [100.0, 5000.0],
+            points: 2,
+            crossings: vec![Crossing {
+                frequency_hz: 2480.0,
+                re_lambda,
+                sense: 1,
+                mode_hz: None,
+            }],
+        };
+        assert_eq!(crate::finite::check_json(&record(1.5)), Ok(()));
+        let e = crate::finite::check_json(&record(f64::NAN)).unwrap_err();
+        assert!(e.starts_with("crossings[0].re_lambda: NaN"), "{e}");
+    }
 }

@@ -4,9 +4,10 @@
 use crate::{plots, progress, scenario_source, stdout};
 use anyhow::Result;
 use num_complex::Complex64 as C;
+use serde::Serialize;
 use squeal_frames::{LOOP_DOF_NAMES, POINT_DOF_NAMES};
-use squeal_loop::Study;
 use squeal_loop::scenario::Range;
+use squeal_loop::{Provenance, Study};
 use std::fmt::Write as _;
 use wheel_modal::PointMobility;
 
@@ -91,25 +92,23 @@ pub fn run(args: &Args) -> Result<()> {
     bar.finish_and_clear();
     set.write_csv("mobility.csv", &text)?;
     // Provenance beside the CSV (a comment line would break CSV readers).
-    let meta = source.record(
-        "squeal-mobility/1",
-        serde_json::json!({
-        "case": "nominal (every distribution at its mean)",
-        "file": "mobility.csv",
-        "columns": "frequency_hz,part,row,col,re,im",
-        "parts": {
-            "wheel": "wheel mobility at the contacts, contact frames",
-            "rail": "rail mobility at the contacts, contact frames",
-            "contact": "Hertz springs i w / k_H on the normal DOFs",
-            "total": "wheel + rail + contact (Eq. 3.1)",
-            "wheel_ref": "wheel at point 0, wheel frame",
-            "rail_ref": "rail at its reference point, same axes"
+    let meta = MobilityRecord {
+        provenance: source.provenance("squeal-mobility/1"),
+        case: "nominal (every distribution at its mean)",
+        file: "mobility.csv",
+        columns: "frequency_hz,part,row,col,re,im",
+        parts: Parts {
+            wheel: "wheel mobility at the contacts, contact frames",
+            rail: "rail mobility at the contacts, contact frames",
+            contact: "Hertz springs i w / k_H on the normal DOFs",
+            total: "wheel + rail + contact (Eq. 3.1)",
+            wheel_ref: "wheel at point 0, wheel frame",
+            rail_ref: "rail at its reference point, same axes",
         },
-        "units": "m/(N s) between forces and velocities, 1/(N s) between a force and a rotation rate or a moment and a velocity, rad/(N m s) between moments and rotation rates",
-        "dofs": names,
-        "frequencies": grid.len(),
-        }),
-    )?;
+        units: "m/(N s) between forces and velocities, 1/(N s) between a force and a rotation rate or a moment and a velocity, rad/(N m s) between moments and rotation rates",
+        dofs: &names,
+        frequencies: grid.len(),
+    };
     set.write_json("mobility.json", &meta)?;
     let rail_ref = study.rail().map(|_| rail_refs.as_slice());
     plots::mobility(&mut set, &grid, &names, &wheels, &rails, rail_ref)?;
@@ -120,4 +119,30 @@ pub fn run(args: &Args) -> Result<()> {
         args.input.out.join("mobility.csv").display()
     );
     Ok(())
+}
+
+/// `mobility.json` (format `squeal-mobility/1`): what `mobility.csv` holds, with the run's
+/// provenance.
+#[derive(Serialize)]
+struct MobilityRecord<'a> {
+    #[serde(flatten)]
+    provenance: Provenance,
+    case: &'static str,
+    file: &'static str,
+    columns: &'static str,
+    parts: Parts,
+    units: &'static str,
+    dofs: &'a [&'a str],
+    frequencies: usize,
+}
+
+/// What each `part` of `mobility.csv` is.
+#[derive(Serialize)]
+struct Parts {
+    wheel: &'static str,
+    rail: &'static str,
+    contact: &'static str,
+    total: &'static str,
+    wheel_ref: &'static str,
+    rail_ref: &'static str,
 }

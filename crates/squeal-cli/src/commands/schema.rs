@@ -38,5 +38,5 @@ pub fn run(args: &Args) -> Result<()> {
         Which::Simulate => schemars::schema_for!(SimulateSummary),
         Which::CaseSummary => schemars::schema_for!(CaseSummary),
     };
-    stdout::emit(&(serde_json::to_string_pretty(&schema)? + "\n"))
+    stdout::emit_json(&schema)
 }
