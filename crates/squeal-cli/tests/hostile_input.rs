@@ -239,13 +239,11 @@ fn run_suite(
     (ok, all.len() - ok)
 }
 
-/// Objects whose inner paths serde cannot report: internally tagged enums (`"law"`,
-/// `"model"`, `"kind"`) buffer their content before choosing the variant, so a wrong type
-/// inside is reported at the enum's own path. Known gap (issue 12): for these the message
-/// must name the enum's path.
-const TAGGED: &[&str] = &["friction", "track"];
-/// The same for a wheel section's `"rule"` (`geometry`, tagged by `"kind"`, is read again
-/// by wheel-fe to name the key inside).
+/// Objects whose inner paths serde cannot report: an internally tagged enum buffers its
+/// content before choosing the variant, so a wrong type inside is reported at the enum's
+/// own path. The scenario's `friction` and `track` and a section's `geometry` are read again
+/// as their variant to name the key inside; a wheel section's `damping` (tagged by `"rule"`)
+/// is not yet, and its messages must name `damping`.
 const TAGGED_SECTION: &[&str] = &["damping"];
 
 /// Whether `message` names `path`: the whole path; for a value the parser refused inside a
@@ -311,7 +309,7 @@ fn creep_inputs() {
     ] {
         let text = fixture(f);
         assert!(creep(&text).is_ok(), "{f} itself must pass");
-        let (ok, refused) = run_suite(f, &text, TAGGED, &creep);
+        let (ok, refused) = run_suite(f, &text, &[], &creep);
         assert!(refused > ok, "{f}: {ok} accepted, {refused} refused");
     }
 }
@@ -333,7 +331,7 @@ fn scenario_inputs() {
     };
     let text = fixture("fixtures/curve18m/inner.json");
     assert!(check(&text).is_ok());
-    let (ok, refused) = run_suite("inner.json", &text, TAGGED, &check);
+    let (ok, refused) = run_suite("inner.json", &text, &[], &check);
     assert!(refused > ok, "{ok} accepted, {refused} refused");
 }
 

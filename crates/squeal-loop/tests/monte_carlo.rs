@@ -134,6 +134,29 @@ fn bad_scenarios_are_rejected_naming_the_path_value_and_range() {
             }),
             "pad.loss_factor",
         ),
+        // Inside the tagged objects (read again as their variant), the key is named.
+        (
+            Box::new(|s| s["contacts"][1]["friction"]["mu_static"] = json!("high")),
+            "contacts[1].friction.mu_static: invalid type",
+        ),
+        (
+            Box::new(|s| {
+                s["contacts"][0]["friction"] = json!({ "law": "constant", "mu": 0.3, "m": 1 })
+            }),
+            "contacts[0].friction.m: unknown field",
+        ),
+        (
+            Box::new(|s| {
+                s["track"] = json!({ "model": "continuous", "rail": { "young_pa": [2.1e11] } })
+            }),
+            "track.rail.young_pa: invalid type",
+        ),
+        (
+            Box::new(|s| {
+                s["track"] = json!({ "model": "embedded", "layer": { "loss_factor": "a" } })
+            }),
+            "track.layer.loss_factor: invalid type",
+        ),
         (
             Box::new(|s| s["wheel"]["modal_model"]["modes"][0]["damping_ratio"] = json!(1.5)),
             "damping",

@@ -61,23 +61,37 @@ pub struct GeometrySpec {
 }
 
 /// The friction law (`"law": "falling"` or `"constant"`).
+// The variants hold structs of their own so that an error inside one can be named by its
+// key: serde reports errors inside an internally tagged enum at the enum, and `parse_json`
+// reads the content again as the variant's struct. (Not a doc comment: the schema shows
+// the doc text.)
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "law", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(tag = "law", rename_all = "lowercase")]
 pub enum FrictionSpec {
     /// The paper's Eq. 3.6: μ = μ_s (1 − λ exp(−κ/γ_tot)).
-    Falling {
-        /// μ_s, friction coefficient at vanishing slip.
-        mu_static: Param,
-        /// λ in [0, 1).
-        lambda: Param,
-        /// κ > 0, characteristic creepage.
-        kappa: Param,
-    },
+    Falling(FallingFrictionSpec),
     /// Coulomb friction.
-    Constant {
-        /// μ > 0.
-        mu: Param,
-    },
+    Constant(ConstantFrictionSpec),
+}
+
+/// `"law": "falling"`, the paper's Eq. 3.6: μ = μ_s (1 − λ exp(−κ/γ_tot)).
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FallingFrictionSpec {
+    /// μ_s, friction coefficient at vanishing slip.
+    pub mu_static: Param,
+    /// λ in [0, 1).
+    pub lambda: Param,
+    /// κ > 0, characteristic creepage.
+    pub kappa: Param,
+}
+
+/// `"law": "constant"`, Coulomb friction.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConstantFrictionSpec {
+    /// μ > 0.
+    pub mu: Param,
 }
 
 /// Traction bound shape in a file.
@@ -288,18 +302,20 @@ impl FrictionSpec {
     /// The friction law.
     pub fn resolve(&self, path: &str, s: &mut impl Sampler) -> Result<FrictionModel> {
         Ok(match self {
-            Self::Falling {
+            Self::Falling(FallingFrictionSpec {
                 mu_static,
                 lambda,
                 kappa,
-            } => FrictionModel::Falling(FallingFriction {
+            }) => FrictionModel::Falling(FallingFriction {
                 mu_static: s.value(&format!("{path}.mu_static"), mu_static, &ranges::MU)?,
                 lambda: s.value(&format!("{path}.lambda"), lambda, &ranges::LAMBDA)?,
                 kappa: s.value(&format!("{path}.kappa"), kappa, &ranges::KAPPA)?,
             }),
-            Self::Constant { mu } => FrictionModel::Constant(ConstantFriction {
-                mu: s.value(&format!("{path}.mu"), mu, &ranges::MU)?,
-            }),
+            Self::Constant(ConstantFrictionSpec { mu }) => {
+                FrictionModel::Constant(ConstantFriction {
+                    mu: s.value(&format!("{path}.mu"), mu, &ranges::MU)?,
+                })
+            }
         })
     }
 }

@@ -13,7 +13,8 @@ pub mod ranges;
 mod sampler;
 
 pub use contact::{
-    BoundSpec, CreepageSpec, FastsimSpec, FrictionSpec, GeometrySpec, MaterialSpec, VariantSpec,
+    BoundSpec, ConstantFrictionSpec, CreepageSpec, FallingFrictionSpec, FastsimSpec, FrictionSpec,
+    GeometrySpec, MaterialSpec, VariantSpec,
 };
 pub use creep_input::{CreepInput, CreepProblem};
 pub use file::{
@@ -43,12 +44,59 @@ pub fn creep_schema() -> schemars::Schema {
 pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
     let de = &mut serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
+        let (path, message) = tagged_error(text, e.path())
+            .unwrap_or_else(|| (e.path().to_string(), e.inner().to_string()));
         let path = if path == "." {
             "(top level)".to_owned()
         } else {
             path
         };
-        invalid(path, e.into_inner().to_string())
+        invalid(path, message)
     })
+}
+
+/// The error inside a tagged object (`friction` by its `law`, `track` by its `model`) at
+/// `at`, with its path there. Serde reports an error inside an internally tagged enum at
+/// the enum itself (it buffers the object before choosing the variant), so the variant's
+/// content is read again on its own, as the variant's struct, to name the key.
+fn tagged_error(text: &str, at: &serde_path_to_error::Path) -> Option<(String, String)> {
+    use serde_path_to_error::Segment;
+    let mut value: &serde_json::Value = &serde_json::from_str(text).ok()?;
+    let mut last = None;
+    for segment in at {
+        value = match segment {
+            Segment::Seq { index } => value.get(index)?,
+            Segment::Map { key } => value.get(key)?,
+            Segment::Enum { .. } | Segment::Unknown => return None,
+        };
+        last = Some(segment);
+    }
+    let mut content = value.as_object()?.clone();
+    let key = match last? {
+        Segment::Map { key } => key.as_str(),
+        _ => return None,
+    };
+    fn reread<V: serde::de::DeserializeOwned>(
+        content: serde_json::Map<String, serde_json::Value>,
+    ) -> Option<serde_path_to_error::Error<serde_json::Error>> {
+        serde_path_to_error::deserialize::<_, V>(serde_json::Value::Object(content)).err()
+    }
+    let tag = match key {
+        "friction" => "law",
+        "track" => "model",
+        _ => return None,
+    };
+    let e = match (key, content.remove(tag)?.as_str()?) {
+        ("friction", "falling") => reread::<FallingFrictionSpec>(content),
+        ("friction", "constant") => reread::<ConstantFrictionSpec>(content),
+        ("track", "continuous") => reread::<track_mobility::ContinuousConfig>(content),
+        ("track", "embedded") => reread::<track_mobility::EmbeddedConfig>(content),
+        _ => None,
+    }?;
+    let inner = match e.path().to_string().as_str() {
+        "." => at.to_string(),
+        p if p.starts_with('[') => format!("{at}{p}"),
+        p => format!("{at}.{p}"),
+    };
+    Some((inner, e.inner().to_string()))
 }
