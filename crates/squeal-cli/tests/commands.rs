@@ -248,7 +248,19 @@ fn negative_and_oversized_command_line_numbers_get_the_range_error_naming_the_fl
         ),
         (
             vec!["simulate", "--out", out, "--duration", "-1"],
-            "duration_s: -1",
+            "--duration: -1",
+        ),
+        (
+            vec!["simulate", "--out", out, "--time-step", "1e-12"],
+            "--time-step: 1e-12",
+        ),
+        (
+            vec!["simulate", "--out", out, "--wheel-radius", "0.05"],
+            "--wheel-radius: 0.05",
+        ),
+        (
+            vec!["simulate", "--out", out, "--receiver-distance", "0"],
+            "--receiver-distance: 0",
         ),
     ] {
         let o = squeal(&args);

@@ -184,7 +184,9 @@ fn amplitudes(modes: &[Mode]) -> Vec<(f64, f64, f64)> {
 }
 
 impl RadiationParams {
-    fn check(&self) -> Result<()> {
+    /// Checks every parameter against its range (done by [`Simulation::sound`]; callers may
+    /// check first, before any simulation).
+    pub fn check(&self) -> Result<()> {
         check_range(
             "radiation.air_density_kg_m3",
             self.air_density_kg_m3,

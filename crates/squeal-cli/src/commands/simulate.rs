@@ -17,7 +17,7 @@ use squeal_loop::scenario::ranges;
 use squeal_loop::{Study, StudySummary, analyse};
 use squeal_time::{
     CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
-    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain,
+    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain, TimeError,
     write_spectra_csv,
 };
 use std::fmt::Write as _;
@@ -70,6 +70,48 @@ pub struct Args {
     /// Skip the figures.
     #[arg(long)]
     no_figures: bool,
+}
+
+/// The library's parameters set by a flag of `squeal simulate`.
+const FLAGS: &[(&str, &str)] = &[
+    ("duration_s", "--duration"),
+    ("time_step_s", "--time-step"),
+    ("perturbation_m_s", "--perturbation"),
+    ("radiation.wheel_radius_m", "--wheel-radius"),
+    ("radiation.receiver_distance_m", "--receiver-distance"),
+    ("radiation.receiver_height_m", "--receiver-height"),
+];
+
+/// A range error of the time-domain library named by the flag that set the value. The hub
+/// radius has no flag: it must stay below `--wheel-radius`, which is then at fault.
+fn named_as_flag(e: TimeError, args: &Args) -> anyhow::Error {
+    match e {
+        TimeError::Invalid { field, .. } if field == "radiation.hub_radius_m" => {
+            TimeError::Invalid {
+                field: "--wheel-radius".into(),
+                value: args.wheel_radius.to_string(),
+                allowed: format!(
+                    "above the radiation model's hub radius {} m",
+                    RadiationParams::default().hub_radius_m
+                ),
+            }
+            .into()
+        }
+        TimeError::Invalid {
+            field,
+            value,
+            allowed,
+        } => TimeError::Invalid {
+            field: FLAGS
+                .iter()
+                .find(|(f, _)| *f == field)
+                .map_or(field, |(_, flag)| (*flag).to_owned()),
+            value,
+            allowed,
+        }
+        .into(),
+        other => other.into(),
+    }
 }
 
 /// The `squeal sweep` summary of `--from-sweep`, if given, with its path.
@@ -168,7 +210,7 @@ pub fn run(args: &Args) -> Result<()> {
         perturbation_m_s: args.perturbation,
         ..SimulationParams::default()
     };
-    let td = TimeDomain::new(scenario, params)?;
+    let td = TimeDomain::new(scenario, params).map_err(|e| named_as_flag(e, args))?;
     let report_params = ReportParams {
         band_hz: [f.min, f.max],
         radiation: RadiationParams {
@@ -179,6 +221,10 @@ pub fn run(args: &Args) -> Result<()> {
         },
         ..ReportParams::default()
     };
+    report_params
+        .radiation
+        .check()
+        .map_err(|e| named_as_flag(e, args))?;
     let bar = progress::bar((td.steps() * cases.len()) as u64, "steps");
     let mut rows = Vec::new();
     for (k, case) in cases.iter().enumerate() {
