@@ -225,6 +225,39 @@ fn simulate_writes_histories_spectra_and_a_summary() {
 }
 
 #[test]
+fn simulate_seed_draws_the_perturbation() {
+    // The nominal case does not depend on the seed; its perturbation does: the first row
+    // of the history (the perturbed state at t = 0) changes sign with the seed, and one seed
+    // gives the same history twice. (Two modes, four sign patterns: seeds 1 and 2 happen
+    // to draw the same one, seeds 1 and 3 two different ones.)
+    let dir = temp("simulate-seed");
+    let sc = write_scenario(&dir, &scenario());
+    let history = |seed: &str, run: &str| {
+        let out = dir.join(run);
+        ok(&squeal(&[
+            "simulate",
+            &sc,
+            "--out",
+            out.to_str().unwrap(),
+            "--seed",
+            seed,
+            "--duration",
+            "0.01",
+            "--no-figures",
+        ]));
+        std::fs::read_to_string(out.join("nominal/time_history.csv")).unwrap()
+    };
+    let (a, b, again) = (history("1", "a"), history("3", "b"), history("1", "c"));
+    assert_eq!(a, again);
+    let first_row = |h: &str| -> Vec<f64> {
+        let row = h.lines().nth(1).unwrap();
+        row.split(',').map(|v| v.parse().unwrap()).collect()
+    };
+    let signs = |h: &str| -> Vec<bool> { first_row(h).iter().map(|v| *v > 0.0).collect() };
+    assert_ne!(signs(&a), signs(&b), "{:?}", first_row(&a));
+}
+
+#[test]
 fn negative_and_oversized_command_line_numbers_get_the_range_error_naming_the_flag() {
     let out = temp("flags");
     let out = out.to_str().unwrap();

@@ -5,8 +5,10 @@
 
 use crate::contact::ContactModel;
 use crate::crossing_growth::CrossingGrowth;
+use crate::linear_growth::LinearTone;
 use crate::rail_model::RailFitReport;
 use crate::report::CaseReport;
+use crate::spectrum::ToneState;
 use crate::time_domain::{SimulationParams, TimeDomain};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -174,6 +176,12 @@ pub struct CaseRow {
     /// Its growth rate over the analysis window, 1/s (null without vibration).
     #[serde(deserialize_with = "nullable")]
     pub growth_rate_per_s: Option<f64>,
+    /// What its envelope does over the analysis window (null without vibration).
+    #[serde(deserialize_with = "nullable")]
+    pub state: Option<ToneState>,
+    /// The tones growing in the linear phase, fastest first (matrix pencil fit of the
+    /// initial window).
+    pub linear_tones: Vec<LinearTone>,
     /// SPL at the receiver, dB re 20 µPa.
     pub spl_db: f64,
     /// A-weighted SPL at the receiver, dB(A).
@@ -228,6 +236,8 @@ impl CaseRow {
             radial_rms_m_s: t.map(|t| t.radial_rms_m_s),
             limit_cycle: t.map(|t| t.limit_cycle),
             growth_rate_per_s: t.map(|t| t.growth_rate_per_s),
+            state: t.map(|t| t.state),
+            linear_tones: r.linear_tones.clone(),
             spl_db: r.sound.spl_db,
             spl_dba: r.sound.spl_dba,
             sound_power_level_db: r.sound.power_level_db,

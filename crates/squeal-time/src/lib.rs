@@ -82,6 +82,7 @@ mod dense;
 mod energy;
 mod error;
 mod fft;
+mod linear_growth;
 mod modal_step;
 mod radiation;
 mod rail_model;
@@ -100,6 +101,7 @@ pub use contact::{ContactForce, ContactModel};
 pub use crossing_growth::{CrossingGrowth, GrowthParams};
 pub use energy::EnergyBalance;
 pub use error::{Result, TimeError};
+pub use linear_growth::{FittedPole, LinearTone, MAX_POLES, RANK_TOLERANCE, matrix_pencil};
 pub use modal_step::ModalStep;
 pub use radiation::{
     ModeSound, POWER_REFERENCE_W, PRESSURE_REFERENCE_PA, RadiationParams, Sound, SoundLine,
@@ -109,6 +111,7 @@ pub use rail_model::{PASSIVITY_TOLERANCE, RailFitParams, RailFitReport, RailMode
 pub use report::{CaseReport, ReportParams, SoundSummary};
 pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
 pub use spectrum::{
-    Spectrogram, SpectrogramParams, Spectrum, Tone, VELOCITY_REFERENCE_M_S, write_spectra_csv,
+    STEADY_ENVELOPE, Spectrogram, SpectrogramParams, Spectrum, Tone, ToneState,
+    VELOCITY_REFERENCE_M_S, write_spectra_csv,
 };
 pub use time_domain::{SimulationParams, TimeDomain};

@@ -6,6 +6,7 @@
 use crate::crossing_growth::{CrossingGrowth, GrowthParams};
 use crate::energy::EnergyBalance;
 use crate::error::Result;
+use crate::linear_growth::LinearTone;
 use crate::radiation::{ModeSound, RadiationParams};
 use crate::rail_model::RailFitReport;
 use crate::simulation::{Simulation, SolverStats, SteadyContact};
@@ -76,6 +77,9 @@ pub struct CaseReport {
     pub dominant_tone: Option<Tone>,
     /// The frequency-domain crossings and their growth.
     pub crossings: Vec<CrossingGrowth>,
+    /// The tones growing in the linear phase (the initial window), fastest first: growth
+    /// rate and frequency by the matrix pencil method (Hua & Sarkar 1990).
+    pub linear_tones: Vec<LinearTone>,
     /// Energy balance over the analysis window.
     pub energy: EnergyBalance,
     /// Relative energy residual (of the friction work).
@@ -103,6 +107,7 @@ impl Simulation {
             rail: self.rail.clone(),
             dominant_tone: self.dominant_tone(params.band_hz[0], params.band_hz[1]),
             crossings: self.crossing_growth(crossings, &params.growth),
+            linear_tones: self.linear_tones(params.band_hz[0], params.band_hz[1]),
             energy,
             energy_relative_residual: energy.relative_residual(),
             sound: SoundSummary {

@@ -159,11 +159,62 @@ pub struct Tone {
     pub overall_rms_m_s: f64,
     /// Rate of change of the RMS between the two halves of the window, 1/s.
     pub growth_rate_per_s: f64,
-    /// Whether the vibration is a limit cycle: its RMS changed by less than 5 % between
-    /// the two halves of the window and is more than 20 dB above its level over the first
-    /// 20 ms (it grew and stopped growing) — as opposed to a vibration still growing or
-    /// decaying, or one that stays at the perturbation's level (near the threshold).
+    /// Whether the vibration is steady at the end (a limit cycle): its RMS envelope changed
+    /// by less than [`STEADY_ENVELOPE`] between the two halves of the window
+    /// (`state` = `limit_cycle`).
     pub limit_cycle: bool,
+    /// What the envelope does over the window.
+    pub state: ToneState,
+}
+
+/// Relative change of the RMS envelope between the two halves of the analysis window
+/// below which the vibration is steady (a limit cycle); 5 %.
+pub const STEADY_ENVELOPE: f64 = 0.05;
+
+/// What the vibration's envelope does over the analysis window: steady, growing or
+/// decaying, from the RMS of the window's two halves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ToneState {
+    /// Steady to within [`STEADY_ENVELOPE`]: a limit cycle.
+    LimitCycle,
+    /// The envelope still rises.
+    Growing,
+    /// The envelope falls.
+    Decaying,
+}
+
+impl std::fmt::Display for ToneState {
+    /// The JSON name: `limit_cycle`, `growing`, `decaying`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ToneState::LimitCycle => "limit_cycle",
+            ToneState::Growing => "growing",
+            ToneState::Decaying => "decaying",
+        })
+    }
+}
+
+impl ToneState {
+    /// The state of an envelope of RMS `first` over the first half of the window and
+    /// `second` over the second (a zero envelope is steady, one rising from zero grows).
+    pub fn of(first: f64, second: f64) -> Self {
+        if first <= 0.0 {
+            return if second > 0.0 {
+                ToneState::Growing
+            } else {
+                ToneState::LimitCycle
+            };
+        }
+        let change = second / first - 1.0;
+        if change.abs() < STEADY_ENVELOPE {
+            ToneState::LimitCycle
+        } else if change > 0.0 {
+            ToneState::Growing
+        } else {
+            ToneState::Decaying
+        }
+    }
 }
 
 impl Simulation {
@@ -260,7 +311,7 @@ impl Simulation {
                 .sqrt()
         };
         let (r1, r2) = (rms(t0, mid), rms(mid, t1));
-        let r0 = rms(0.0, 0.02f64.min(t1 - t0));
+        let state = ToneState::of(r1, r2);
         let growth = if r1 > 0.0 && r2 > 0.0 {
             (r2 / r1).ln() / (0.5 * (t1 - t0))
         } else {
@@ -272,7 +323,8 @@ impl Simulation {
             radial_rms_m_s: lobe(&r),
             overall_rms_m_s: overall,
             growth_rate_per_s: growth,
-            limit_cycle: r1 > 0.0 && (r2 / r1 - 1.0).abs() < 0.05 && r2 > 10.0 * r0,
+            limit_cycle: state == ToneState::LimitCycle,
+            state,
         })
     }
 }
@@ -319,6 +371,63 @@ impl Spectrogram {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulation::{ModalWindow, Sample};
+
+    /// A simulation of 0.5 s recording only the axial point-0 velocity `x(t)`, sampled
+    /// every 1e-5 s, with the analysis window over the last 0.1 s.
+    fn recorded(x: impl Fn(f64) -> f64) -> Simulation {
+        let dt = 1e-5;
+        let samples = (0..=50_000)
+            .map(|k| {
+                let t = k as f64 * dt;
+                let mut s = Sample {
+                    time_s: t,
+                    ..Sample::default()
+                };
+                s.point0_velocity[1] = x(t);
+                s
+            })
+            .collect();
+        Simulation {
+            time_step_s: dt,
+            record_every: 1,
+            contacts: Vec::new(),
+            samples,
+            modes: Vec::new(),
+            modal_window: ModalWindow {
+                start_time_s: 0.4,
+                time_step_s: dt,
+                velocity: Vec::new(),
+            },
+            initial_window_s: 0.02,
+            initial_modal_window: ModalWindow::default(),
+            solver: Default::default(),
+            rail: None,
+        }
+    }
+
+    #[test]
+    fn envelope_steadiness_decides_the_state() {
+        // Saturated within 20 ms (from 1e-4 to 0.1 m/s at 500 1/s, then flat): a limit
+        // cycle although it is not 20 dB above the first 20 ms.
+        let tone = |a: &dyn Fn(f64) -> f64, t: f64| a(t) * (2.0 * PI * 1420.0 * t).sin();
+        let saturated = |t: f64| 0.1 * (1e-3 * (500.0 * t).exp()).min(1.0);
+        let sim = recorded(|t| tone(&saturated, t));
+        let t = sim.dominant_tone(100.0, 5000.0).unwrap();
+        assert_eq!(t.state, ToneState::LimitCycle);
+        assert!(t.limit_cycle);
+        // Decaying at 10 1/s: the halves differ by e^{-0.5}, −39 %.
+        let sim = recorded(|t| tone(&|t| 0.1 * (-10.0 * t).exp(), t));
+        let t = sim.dominant_tone(100.0, 5000.0).unwrap();
+        assert_eq!(t.state, ToneState::Decaying);
+        assert!(!t.limit_cycle && (t.growth_rate_per_s + 10.0).abs() < 0.1);
+        // Growing at 10 1/s.
+        let sim = recorded(|t| tone(&|t| 1e-3 * (10.0 * t).exp(), t));
+        assert_eq!(
+            sim.dominant_tone(100.0, 5000.0).unwrap().state,
+            ToneState::Growing
+        );
+    }
 
     #[test]
     fn tone_amplitude_and_frequency_are_recovered() {

@@ -165,3 +165,40 @@ fn elastic_rail_follows_the_closed_loop_pole_of_the_fitted_rail() {
     assert_close("growth rate", sigma, pole.re, 0.02);
     assert_close("frequency", f, pole.im / (2.0 * PI), 0.02);
 }
+
+#[test]
+fn linear_phase_fit_finds_the_growing_closed_loop_poles() {
+    // The matrix pencil of the first 20 ms against the closed-loop poles: the growing pole
+    // of the first wheel (and no other tone), none for the second (all poles decay).
+    // Tolerances: the scheme's error on the growth rate (≤ 0.2 %, above) and on the
+    // frequency ((ωh)²/24 ≈ 3e-4 of the pole's damped frequency), times 2.5.
+    for damping in [[1.5e-3, 4e-3, 3e-3], [5e-3, 5e-3, 5e-3]] {
+        let s = load(&scenario(
+            three_mode_wheel(damping),
+            two_contacts(),
+            [100.0, 5000.0],
+            rigid(),
+        ));
+        let (input, _) = s.nominal().unwrap();
+        let study = Study::new(&s).unwrap();
+        let model = study.model(&input).unwrap();
+        let growing: Vec<_> = squeal_loop::closed_loop_poles(&model)
+            .unwrap()
+            .into_iter()
+            .filter(|p| p.growth_rate_per_s > 0.0)
+            .collect();
+        let td = TimeDomain::new(&s, linear(0.03)).unwrap();
+        let sim = td.simulate(&model, &mut |_, _| {}).unwrap();
+        let tones = sim.linear_tones(100.0, 5000.0);
+        assert_eq!(tones.len(), growing.len(), "{tones:?} vs {growing:?}");
+        for (t, p) in tones.iter().zip(&growing) {
+            assert_close(
+                "growth rate",
+                t.growth_rate_per_s,
+                p.growth_rate_per_s,
+                5e-3,
+            );
+            assert_close("frequency", t.frequency_hz, p.frequency_hz, 1e-3);
+        }
+    }
+}

@@ -17,7 +17,7 @@ use squeal_loop::scenario::ranges;
 use squeal_loop::{Study, StudySummary, analyse};
 use squeal_time::{
     CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
-    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain,
+    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain, ToneState,
     write_spectra_csv,
 };
 use std::fmt::Write as _;
@@ -166,6 +166,9 @@ pub fn run(args: &Args) -> Result<()> {
             ContactModel::Nonlinear
         },
         perturbation_m_s: args.perturbation,
+        // The seed recorded in the outputs (--seed, the sweep's or the scenario's) draws the
+        // perturbation's signs.
+        seed: scenario.file.seed,
         ..SimulationParams::default()
     };
     let td = TimeDomain::new(scenario, params)?;
@@ -223,12 +226,10 @@ pub fn run(args: &Args) -> Result<()> {
             Some(t) => stdout::note!(
                 "{label}: {:.0} Hz{}, {:.3} m/s axial, {:.3} m/s radial, {:.1} dB(A) at {} m; {} of {} predicted frequencies grew",
                 t.frequency_hz,
-                if t.limit_cycle {
-                    " (limit cycle)"
-                } else if t.growth_rate_per_s > 0.0 {
-                    " (still growing)"
-                } else {
-                    " (decaying)"
+                match t.state {
+                    ToneState::LimitCycle => " (limit cycle)",
+                    ToneState::Growing => " (still growing)",
+                    ToneState::Decaying => " (decaying)",
                 },
                 t.axial_rms_m_s,
                 t.radial_rms_m_s,
@@ -238,6 +239,14 @@ pub fn run(args: &Args) -> Result<()> {
                 r.crossings.len()
             ),
             None => stdout::note!("{label}: no vibration"),
+        }
+        for l in &r.linear_tones {
+            stdout::note!(
+                "{label}: linear phase {:.1} Hz growing at {:.1} 1/s (mode {})",
+                l.frequency_hz,
+                l.growth_rate_per_s,
+                l.mode_index
+            );
         }
     }
     stdout::note!("results in {}", args.input.out.display());
@@ -287,7 +296,7 @@ fn write_case(
 
 fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
     let mut s = String::from(
-        "case,dominant_hz,axial_rms_m_s,radial_rms_m_s,limit_cycle,spl_db,spl_dba,predicted,grew,grew_hz\n",
+        "case,dominant_hz,axial_rms_m_s,radial_rms_m_s,limit_cycle,spl_db,spl_dba,predicted,grew,grew_hz,state,linear_hz,linear_growth_per_s\n",
     );
     for (c, r) in rows {
         let t = r.dominant_tone;
@@ -297,9 +306,17 @@ fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
             .filter(|x| x.grew)
             .map(|x| format!("{:.1}", x.frequency_hz))
             .collect();
+        let list = |f: fn(&squeal_time::LinearTone) -> f64| {
+            let v: Vec<String> = r
+                .linear_tones
+                .iter()
+                .map(|l| format!("{:.2}", f(l)))
+                .collect();
+            v.join(";")
+        };
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{:.2},{:.2},{},{},{}",
+            "{},{},{},{},{},{:.2},{:.2},{},{},{},{},{},{}",
             c.index().map_or("nominal".to_owned(), |c| c.to_string()),
             t.map_or(String::new(), |t| format!("{:.2}", t.frequency_hz)),
             t.map_or(String::new(), |t| format!("{:e}", t.axial_rms_m_s)),
@@ -309,7 +326,10 @@ fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
             r.sound.spl_dba,
             r.crossings.len(),
             grew.len(),
-            grew.join(";")
+            grew.join(";"),
+            t.map_or(String::new(), |t| t.state.to_string()),
+            list(|l| l.frequency_hz),
+            list(|l| l.growth_rate_per_s)
         );
     }
     s

@@ -1,0 +1,188 @@
+//! The growth rate and frequency of each growing tone in the linear phase, fitted from the
+//! recorded wheel velocities of the initial window (the first 20 ms,
+//! [`crate::stepper::INITIAL_WINDOW_S`], where the perturbation is still small and the
+//! contact acts through its linearisation).
+//!
+//! # Method: the matrix pencil (Hua & Sarkar 1990)
+//! Y. Hua, T. K. Sarkar, "Matrix pencil method for estimating parameters of exponentially
+//! damped/undamped sinusoids in noise", IEEE Trans. ASSP 38(5), 814–824 (1990); the
+//! SVD-truncated form of T. K. Sarkar, O. Pereira, IEEE Antennas Propag. Mag. 37(1), 48–55
+//! (1995). Samples `x_k = Σ_i c_i z_i^k` (k = 0 … N−1, `z_i = exp(s_i Δt)`) fill the
+//! Hankel matrix `Y[k][j] = x_{k+j}` of L + 1 columns (pencil parameter L = N/3); its right
+//! singular vectors of the M singular values above `RANK_TOLERANCE` of the largest, V, span
+//! the Vandermonde rows `(1, z_i, …, z_i^L)`, so the eigenvalues of `V₁⁺V₂` (V without its
+//! last, first row) are the z_i. The amplitudes c_i follow by least squares; the pole
+//! `s_i = ln z_i / Δt` gives the growth rate Re s (1/s) and the frequency Im s / 2π (Hz).
+//!
+//! # Assumptions
+//! The wheel's vibration is the sum of its modal velocities, and in the linear phase each
+//! modal velocity is a sum of the closed-loop poles' free responses (exact for the
+//! linearised law). Each mode's own record is fitted (a few poles dominate it: its own
+//! closed-loop pole and the coupled ones); the strongest pole at the end of the window is
+//! that mode's tone. The tones that grow (Re s > 0) in the band are kept, one per
+//! frequency (within [`SAME_TONE`], the strongest). The records are decimated to a sampling
+//! rate of at least 2.5 times the highest mode frequency (and the band's top), so that the
+//! wheel's poles are not aliased.
+
+use crate::simulation::Simulation;
+use faer::Mat;
+use faer::linalg::solvers::SolveLstsq;
+use num_complex::Complex64 as C;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Singular values kept in the pencil, relative to the largest.
+pub const RANK_TOLERANCE: f64 = 1e-6;
+
+/// Most poles fitted per record.
+pub const MAX_POLES: usize = 24;
+
+/// Relative frequency distance within which two fitted tones are one.
+pub const SAME_TONE: f64 = 0.005;
+
+/// One exponential of a matrix-pencil fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FittedPole {
+    /// s = σ + iω, 1/s (both members of a conjugate pair are returned).
+    pub s: C,
+    /// Complex amplitude at the first sample.
+    pub amplitude: C,
+}
+
+/// The matrix-pencil fit of `x` sampled every `dt` s: at most `max_poles` exponentials
+/// (fewer when the singular values fall below [`RANK_TOLERANCE`]); empty for fewer than 6
+/// samples or a zero record.
+pub fn matrix_pencil(x: &[f64], dt: f64, max_poles: usize) -> Vec<FittedPole> {
+    let n = x.len();
+    let l = n / 3;
+    if n < 6 || x.iter().all(|v| *v == 0.0) {
+        return Vec::new();
+    }
+    let y = Mat::<f64>::from_fn(n - l, l + 1, |k, j| x[k + j]);
+    let Ok(svd) = y.thin_svd() else {
+        return Vec::new();
+    };
+    let (sv, v) = (svd.S(), svd.V());
+    let smax = sv[0];
+    let m = (0..sv.dim())
+        .take_while(|&i| sv[i] > RANK_TOLERANCE * smax)
+        .count()
+        .min(max_poles)
+        .min(l);
+    let v1 = Mat::<f64>::from_fn(l, m, |i, j| v[(i, j)]);
+    let v2 = Mat::<f64>::from_fn(l, m, |i, j| v[(i + 1, j)]);
+    let a = v1.qr().solve_lstsq(&v2);
+    let Ok(z) = a.eigenvalues() else {
+        return Vec::new();
+    };
+    let vandermonde = Mat::<C>::from_fn(n, z.len(), |k, i| z[i].powu(k as u32));
+    let rhs = Mat::<C>::from_fn(n, 1, |k, _| C::new(x[k], 0.0));
+    let c = vandermonde.qr().solve_lstsq(&rhs);
+    z.iter()
+        .enumerate()
+        .filter(|(_, z)| z.norm() > 0.0)
+        .map(|(i, z)| FittedPole {
+            s: z.ln() / dt,
+            amplitude: c[(i, 0)],
+        })
+        .collect()
+}
+
+/// A tone growing in the linear phase.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct LinearTone {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Growth rate (Re s of the fitted pole), 1/s.
+    pub growth_rate_per_s: f64,
+    /// The wheel mode whose record holds it most strongly (index in the wheel model).
+    pub mode_index: usize,
+    /// Its modal velocity amplitude at the end of the window, √kg m/s.
+    pub modal_amplitude: f64,
+}
+
+impl Simulation {
+    /// The tones growing in the initial window between `f_lo` and `f_hi` Hz, fastest first.
+    pub fn linear_tones(&self, f_lo: f64, f_hi: f64) -> Vec<LinearTone> {
+        let w = &self.initial_modal_window;
+        let f_top = self
+            .modes
+            .iter()
+            .map(|m| m.frequency_hz)
+            .fold(f_hi, f64::max);
+        let stride = ((1.0 / (2.5 * f_top * w.time_step_s)).floor() as usize).max(1);
+        let dt = stride as f64 * w.time_step_s;
+        let mut tones: Vec<LinearTone> = Vec::new();
+        for (m, v) in w.velocity.iter().enumerate() {
+            let x: Vec<f64> = v.iter().step_by(stride).copied().collect();
+            let end = (x.len().max(1) - 1) as f64 * dt;
+            let strongest = matrix_pencil(&x, dt, MAX_POLES)
+                .into_iter()
+                .filter(|p| p.s.im > 0.0)
+                .map(|p| (p, 2.0 * p.amplitude.norm() * (p.s.re * end).exp()))
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            let Some((p, amplitude)) = strongest else {
+                continue;
+            };
+            let f = p.s.im / (2.0 * PI);
+            if p.s.re <= 0.0 || f < f_lo || f > f_hi {
+                continue;
+            }
+            let tone = LinearTone {
+                frequency_hz: f,
+                growth_rate_per_s: p.s.re,
+                mode_index: m,
+                modal_amplitude: amplitude,
+            };
+            match tones
+                .iter_mut()
+                .find(|t| (t.frequency_hz / f - 1.0).abs() < SAME_TONE)
+            {
+                Some(t) if t.modal_amplitude < amplitude => *t = tone,
+                Some(_) => {}
+                None => tones.push(tone),
+            }
+        }
+        tones.sort_by(|a, b| b.growth_rate_per_s.total_cmp(&a.growth_rate_per_s));
+        tones
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn damped_and_growing_sinusoids_are_recovered() {
+        // Three tones (one growing, two decaying, one of them 100 times weaker) sampled as
+        // the decimated records are: 20 ms at 12.5 kHz. Noise-free, the pencil is exact up to
+        // rounding: rates within 1e-6 1/s, frequencies within 1e-6 Hz.
+        let tones = [
+            (1420.0, 55.0, 1.0, 0.3),
+            (2480.0, -40.0, 0.5, 1.1),
+            (3545.0, -7.0, 0.01, -0.4),
+        ];
+        let dt = 8e-5;
+        let x: Vec<f64> = (0..250)
+            .map(|k| {
+                let t = k as f64 * dt;
+                tones
+                    .iter()
+                    .map(|(f, s, a, ph)| a * (s * t).exp() * (2.0 * PI * f * t + ph).cos())
+                    .sum()
+            })
+            .collect();
+        let mut poles: Vec<FittedPole> = matrix_pencil(&x, dt, MAX_POLES)
+            .into_iter()
+            .filter(|p| p.s.im > 0.0)
+            .collect();
+        poles.sort_by(|a, b| a.s.im.total_cmp(&b.s.im));
+        assert_eq!(poles.len(), 3, "{poles:?}");
+        for (p, (f, s, a, _)) in poles.iter().zip(tones) {
+            assert!((p.s.re - s).abs() < 1e-6, "rate {} vs {s}", p.s.re);
+            assert!((p.s.im / (2.0 * PI) - f).abs() < 1e-6, "{} vs {f}", p.s.im);
+            assert!((2.0 * p.amplitude.norm() / a - 1.0).abs() < 1e-6);
+        }
+    }
+}
