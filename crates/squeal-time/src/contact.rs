@@ -158,9 +158,32 @@ impl<'a> TimeContact<'a> {
         })
     }
 
-    /// Rolling speed V₀, m/s.
-    pub fn speed(&self) -> f64 {
-        self.speed
+    /// The exact derivatives `∂(F_x, F_y, M_z)/∂(Δv_x, Δv_y, Δω_z, N)` of [`Self::tangential`]
+    /// at the same arguments: the nonlinear law's from `ContactLaw::evaluate_with_jacobian`
+    /// (one pass over FASTSIM's grid; ∂γ/∂Δv = 1/V₀), zero when unloaded; the linearised
+    /// law's K and −H.
+    pub fn tangential_jacobian(
+        &self,
+        n: f64,
+        dv: &[f64; 3],
+    ) -> Result<[[f64; 4]; 3], ContactError> {
+        Ok(match self.model {
+            ContactModel::Linearised => {
+                std::array::from_fn(|r| [self.k[r][0], self.k[r][1], self.k[r][2], -self.h[r]])
+            }
+            ContactModel::Nonlinear if n > 0.0 => {
+                let creepage = std::array::from_fn(|i| self.creep0[i] + dv[i] / self.speed);
+                let j = self
+                    .law
+                    .evaluate_with_jacobian(&Creepage::from_array(creepage), n)?
+                    .jacobian;
+                j.map(|row| {
+                    let v = self.speed;
+                    [row[0] / v, row[1] / v, row[2] / v, row[3]]
+                })
+            }
+            ContactModel::Nonlinear => [[0.0; 4]; 3],
+        })
     }
 
     /// ∂F_t/∂Δv (= K) and ∂F_t/∂N (= −H) of the linearised law, for the Newton matrix.
@@ -269,6 +292,48 @@ mod tests {
                 f_nl[i],
                 f_li[i]
             );
+        }
+    }
+
+    #[test]
+    fn tangential_jacobian_is_the_slope_of_the_force() {
+        // Central differences of `tangential` in Δv (steps 1e-6 of the creep velocity
+        // V₀|γ_y|) and in N (1e-6 N₀), off the steady state. One FASTSIM element switching
+        // between stick and slip inside a step changes the slope by ~1/1600 of it (40×40
+        // grid), so 1e-3 of each column's scale (μN per creepage, μN per load) separates
+        // the exact slope from a wrong chain rule (a factor V₀ = 2.5) or a swapped column.
+        let law = tread_law();
+        for model in [ContactModel::Nonlinear, ContactModel::Linearised] {
+            let c = contact(&law, model);
+            let a = c.semi_axis_a_m().unwrap();
+            let (n, dv) = (1.1 * c.n0, [0.01, -0.02, 0.05]);
+            let j = c.tangential_jacobian(n, &dv).unwrap();
+            let v = c.speed;
+            let gxy = 0.054;
+            let x_scale = [v * gxy, v * gxy, v * gxy / a, c.n0];
+            let row_scale = [1.0, 1.0, a];
+            for col in 0..4 {
+                let at = |sign: f64| {
+                    let mut w = dv;
+                    let mut m = n;
+                    if col < 3 {
+                        w[col] += sign * 1e-6 * x_scale[col];
+                    } else {
+                        m += sign * 1e-6 * x_scale[col];
+                    }
+                    c.tangential(m, &w).unwrap().tangential
+                };
+                let (fp, fm) = (at(1.0), at(-1.0));
+                for r in 0..3 {
+                    let fd = (fp[r] - fm[r]) / (2e-6 * x_scale[col]);
+                    let tol = 1e-3 * 0.3 * n * row_scale[r] / x_scale[col];
+                    assert!(
+                        (j[r][col] - fd).abs() <= tol,
+                        "{model:?} ∂F{r}/∂x{col}: exact {} vs differences {fd}",
+                        j[r][col]
+                    );
+                }
+            }
         }
     }
 }

@@ -4,9 +4,11 @@
 //! `X_m = Σ_k x_k exp(∓2πi mk/N)` (forward: minus sign; inverse: plus sign, no 1/N), by the
 //! iterative Cooley–Tukey algorithm with bit-reversed input order (Cooley & Tukey, Math.
 //! Comp. 19, 1965; e.g. Press et al., Numerical Recipes, 3rd ed., 2007, sect. 12.2). Twiddle
-//! factors are computed directly for each stage (`cos`, `sin` of exact multiples), not by
-//! recurrence, so the round-off stays at O(ε log N). Lengths must be powers of two; the
-//! callers pad.
+//! factors are computed directly (`cos`, `sin` of exact multiples), not by recurrence, so the
+//! round-off stays at O(ε log N); they are tabulated once per length in an [`Fft`] for the
+//! longest stage, `w_k = exp(∓2πi k/N)`, and stage `L` takes `w_{k N/L}`: the argument
+//! `2π (k N/L)/N` is the stage's own `2π k/L` scaled by a power of two, so every factor is
+//! bit-identical to computing it per stage. Lengths must be powers of two; the callers pad.
 
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
@@ -16,41 +18,58 @@ pub fn next_power_of_two(n: usize) -> usize {
     n.max(1).next_power_of_two()
 }
 
-/// In-place transform of `x` (length a power of two). `inverse` selects the `+` sign; no
-/// scaling is applied in either direction.
-pub fn fft_in_place(x: &mut [C], inverse: bool) {
-    let n = x.len();
-    debug_assert!(n.is_power_of_two());
-    if n < 2 {
-        return;
-    }
-    // Bit reversal.
-    let bits = n.trailing_zeros();
-    for i in 0..n {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            x.swap(i, j);
-        }
-    }
-    let sign = if inverse { 1.0 } else { -1.0 };
-    let mut len = 2;
-    while len <= n {
-        let half = len / 2;
-        let twiddles: Vec<C> = (0..half)
+/// The transform of one length and direction with its twiddle factors tabulated, for
+/// transforming many signals of that length.
+#[derive(Debug, Clone)]
+pub struct Fft {
+    /// `exp(∓2πi k/N)`, k < N/2.
+    twiddles: Vec<C>,
+    len: usize,
+}
+
+impl Fft {
+    /// The transform of length `n` (a power of two); `inverse` selects the `+` sign.
+    pub fn new(n: usize, inverse: bool) -> Self {
+        debug_assert!(n.is_power_of_two());
+        let sign = if inverse { 1.0 } else { -1.0 };
+        let twiddles = (0..n / 2)
             .map(|k| {
-                let a = sign * 2.0 * PI * k as f64 / len as f64;
+                let a = sign * 2.0 * PI * k as f64 / n as f64;
                 C::new(a.cos(), a.sin())
             })
             .collect();
-        for start in (0..n).step_by(len) {
-            for k in 0..half {
-                let u = x[start + k];
-                let v = x[start + k + half] * twiddles[k];
-                x[start + k] = u + v;
-                x[start + k + half] = u - v;
+        Self { twiddles, len: n }
+    }
+
+    /// In-place transform of `x` (of the planned length); no scaling.
+    pub fn transform(&self, x: &mut [C]) {
+        let n = x.len();
+        assert_eq!(n, self.len, "FFT of the planned length");
+        if n < 2 {
+            return;
+        }
+        // Bit reversal.
+        let bits = n.trailing_zeros();
+        for i in 0..n {
+            let j = i.reverse_bits() >> (usize::BITS - bits);
+            if j > i {
+                x.swap(i, j);
             }
         }
-        len *= 2;
+        let mut len = 2;
+        while len <= n {
+            let half = len / 2;
+            let stride = n / len;
+            for start in (0..n).step_by(len) {
+                for k in 0..half {
+                    let u = x[start + k];
+                    let v = x[start + k + half] * self.twiddles[k * stride];
+                    x[start + k] = u + v;
+                    x[start + k + half] = u - v;
+                }
+            }
+            len *= 2;
+        }
     }
 }
 
@@ -82,7 +101,7 @@ mod tests {
                 .collect();
             for inverse in [false, true] {
                 let mut y = x.clone();
-                fft_in_place(&mut y, inverse);
+                Fft::new(n, inverse).transform(&mut y);
                 let d = direct(&x, inverse);
                 let scale: f64 = x.iter().map(|v| v.norm()).sum();
                 for (a, b) in y.iter().zip(&d) {
@@ -91,8 +110,8 @@ mod tests {
                 }
             }
             let mut y = x.clone();
-            fft_in_place(&mut y, false);
-            fft_in_place(&mut y, true);
+            Fft::new(n, false).transform(&mut y);
+            Fft::new(n, true).transform(&mut y);
             for (a, b) in y.iter().zip(&x) {
                 assert!((a / n as f64 - b).norm() <= 1e-14 * (1.0 + b.norm()));
             }

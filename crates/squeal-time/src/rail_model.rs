@@ -533,7 +533,7 @@ impl RailStepper {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fft::fft_in_place;
+    use crate::fft::Fft;
 
     fn tram_track() -> RailModel {
         let cfg: track_mobility::TrackConfig =
@@ -612,7 +612,7 @@ mod tests {
                 let u0: f64 = (0..6).map(|j| stepper.u0[dof][j] * r[j]).sum();
                 *xk = C::new((up[dof] + u0) * h, 0.0);
             }
-            fft_in_place(&mut x, false);
+            Fft::new(n, false).transform(&mut x);
             let df = 1.0 / (n as f64 * h);
             let lines: Vec<(C, C)> = (1..=(6250.0 / df) as usize)
                 .map(|m| {

@@ -87,6 +87,25 @@ pub struct SolverStats {
     pub jacobian_updates: usize,
     /// Steps with contact k unloaded (N = 0).
     pub steps_without_contact: [usize; 2],
+    /// Contact-law evaluations of the steps, summed over the contacts (force alone or with
+    /// its Jacobian; the start's force not counted).
+    #[serde(default)]
+    pub law_evaluations: usize,
+    /// Mean contact-law evaluations per step (summed over the contacts).
+    #[serde(default)]
+    pub law_evaluations_per_step_mean: f64,
+    /// Most contact-law evaluations in one step (summed over the contacts).
+    #[serde(default)]
+    pub law_evaluations_per_step_max: usize,
+}
+
+impl SolverStats {
+    /// Counts the contact-law evaluations of one more step (`steps` is counted on commit).
+    pub(crate) fn count_law_evaluations(&mut self, evaluations: usize) {
+        self.law_evaluations += evaluations;
+        self.law_evaluations_per_step_max = self.law_evaluations_per_step_max.max(evaluations);
+        self.law_evaluations_per_step_mean = self.law_evaluations as f64 / (self.steps + 1) as f64;
+    }
 }
 
 /// The result of one simulation.
@@ -176,8 +195,11 @@ impl Simulation {
                 s.wheel_energy_j,
                 s.hertz_energy_j,
             ]);
-            let text: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
-            writeln!(w, "{}", text.join(","))?;
+            for (i, v) in row.iter().enumerate() {
+                let sep = if i == 0 { "" } else { "," };
+                write!(w, "{sep}{v:e}")?;
+            }
+            writeln!(w)?;
         }
         Ok(())
     }

@@ -13,11 +13,12 @@
 //! by a parabola through ln ms at the three lines around the peak (bias below 0.05 of a line
 //! for the Hann window), its RMS amplitude is the square root of the main-lobe sum.
 
-use crate::fft::{fft_in_place, next_power_of_two};
+use crate::fft::{Fft, next_power_of_two};
 use crate::simulation::Simulation;
 use num_complex::Complex64 as C;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 /// Reference velocity of velocity levels, m/s (ISO 1683:2015).
@@ -37,17 +38,18 @@ pub struct Spectrum {
 
 impl Spectrum {
     /// Hann-windowed spectrum of `x` sampled every `dt` s, zero-padded to a power of two.
+    /// The window and the FFT's twiddle factors of each data length are computed once per
+    /// thread ([`Plan`]): the many modal spectra of one simulation share them.
     pub fn of(x: &[f64], dt: f64) -> Self {
-        let n = next_power_of_two(x.len().max(2));
         let len = x.len();
-        let mut buf: Vec<C> = vec![C::new(0.0, 0.0); n];
-        let mut sw = 0.0;
-        for (i, v) in x.iter().enumerate() {
-            let w = hann(i, len);
-            sw += w * w;
-            buf[i] = C::new(v * w, 0.0);
-        }
-        fft_in_place(&mut buf, false);
+        let (buf, sw, n) = Plan::with(len, |p| {
+            let mut buf: Vec<C> = vec![C::new(0.0, 0.0); p.fft_len];
+            for (b, (v, w)) in buf.iter_mut().zip(x.iter().zip(&p.window)) {
+                *b = C::new(v * w, 0.0);
+            }
+            p.fft.transform(&mut buf);
+            (buf, p.sum_w2, p.fft_len)
+        });
         let norm = n as f64 * sw;
         let mean_square = (0..=n / 2)
             .map(|k| {
@@ -106,6 +108,57 @@ fn hann(i: usize, len: usize) -> f64 {
         return 1.0;
     }
     0.5 * (1.0 - (2.0 * PI * i as f64 / (len - 1) as f64).cos())
+}
+
+/// The Hann window of one data length, its Σw², and the FFT of the padded length.
+struct Plan {
+    len: usize,
+    window: Vec<f64>,
+    sum_w2: f64,
+    fft_len: usize,
+    fft: Fft,
+}
+
+/// Plans kept per thread (the data lengths of one simulation: the analysis window, the
+/// initial window, the spectrogram segment).
+const PLANS_KEPT: usize = 4;
+
+thread_local! {
+    static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
+}
+
+impl Plan {
+    fn new(len: usize) -> Self {
+        let fft_len = next_power_of_two(len.max(2));
+        let window: Vec<f64> = (0..len).map(|i| hann(i, len)).collect();
+        let sum_w2 = window.iter().fold(0.0, |s, w| s + w * w);
+        Self {
+            len,
+            window,
+            sum_w2,
+            fft_len,
+            fft: Fft::new(fft_len, false),
+        }
+    }
+
+    /// `f` on this thread's plan for data length `len` (made on first use; the oldest of
+    /// [`PLANS_KEPT`] dropped).
+    fn with<R>(len: usize, f: impl FnOnce(&Plan) -> R) -> R {
+        PLANS.with(|plans| {
+            let mut plans = plans.borrow_mut();
+            let i = match plans.iter().position(|p| p.len == len) {
+                Some(i) => i,
+                None => {
+                    if plans.len() == PLANS_KEPT {
+                        plans.remove(0);
+                    }
+                    plans.push(Plan::new(len));
+                    plans.len() - 1
+                }
+            };
+            f(&plans[i])
+        })
+    }
 }
 
 /// Spectrogram knobs.

@@ -196,3 +196,34 @@ fn converges_at_second_order_in_the_time_step() {
         .fold(0.0, f64::max);
     assert!(e2 / 3.0 < 0.05 * peak, "{e2} vs {peak}");
 }
+
+#[test]
+fn default_tolerance_history_is_the_converged_discrete_solution() {
+    // A strongly unstable single mode (loop gain 20, growth ≈ 340 1/s) that saturates into
+    // stick–slip within 0.05 s, so that the Newton matrix is refreshed from the actual law.
+    // The same scheme solved to 1e-12 is its discrete solution, whatever Jacobian the Newton
+    // iterations use; at the default tolerance (1e-6 of N₀ per step) the force history stays
+    // within 1e-4 N₀ of it over the 5000 steps.
+    let s = single_mode(20.0, rigid());
+    let params = |tolerance| SimulationParams {
+        duration_s: 0.05,
+        tolerance,
+        max_iterations: 1000,
+        ..Default::default()
+    };
+    let loose = run(&s, params(1e-6));
+    let tight = run(&s, params(1e-12));
+    assert!(loose.solver.jacobian_updates > 0, "{:?}", loose.solver);
+    let n0 = loose.contacts[0].normal_force_n;
+    let mut worst: f64 = 0.0;
+    for (a, b) in loose.samples.iter().zip(&tight.samples) {
+        let (ca, cb) = (&a.contacts[0], &b.contacts[0]);
+        worst = worst.max((ca.normal_n - cb.normal_n).abs());
+        for i in 0..2 {
+            worst = worst.max((ca.tangential[i] - cb.tangential[i]).abs());
+        }
+    }
+    // Measured: 2.7e-5 N₀ with this solve, and the same with the former finite-difference
+    // Jacobian.
+    assert!(worst <= 1e-4 * n0, "{} N0, {:?}", worst / n0, loose.solver);
+}

@@ -1,7 +1,7 @@
 //! The contact solve of one step: Newton iterations on the end-of-step contact force with
 //! backtracking on the scaled residual and refreshes of the contact Jacobian.
 
-use super::{FD_STEP, MAX_REFRESHES, Prediction, Stepper};
+use super::{MAX_REFRESHES, Prediction, Stepper};
 use crate::contact::TimeContact;
 use crate::dense::{Mat8, ND, add_mul, dot, invert};
 use crate::error::{Result, TimeError, invalid};
@@ -59,13 +59,15 @@ impl Stepper<'_> {
             g = g_try;
             it = next;
             if slow && refreshes < MAX_REFRESHES {
-                let (ju, jv) = jacobian(&self.contacts, &it.du, &it.dv, &it.contacts, t)?;
+                let (ju, jv) = jacobian(&self.contacts, &it.du, &it.dv, t)?;
                 self.newton = self.newton_matrix(&ju, &jv)?;
                 self.stats.jacobian_updates += 1;
                 refreshes += 1;
             }
         }
         self.details = it.contacts;
+        self.stats
+            .count_law_evaluations(self.contacts.len() * (iterations + refreshes));
         self.stats.iterations += iterations;
         self.stats.max_iterations = self.stats.max_iterations.max(iterations);
         for (k, d) in self.details[..self.contacts.len()].iter().enumerate() {
@@ -200,52 +202,38 @@ pub(super) fn linearised_jacobian(contacts: &[TimeContact]) -> (Mat8, Mat8) {
     (ju, jv)
 }
 
-/// The contact forces' Jacobian at the current state: the exact Hertz slope dN/dΔu₃ and
-/// forward differences of the tangential law in the three relative velocities and in the
-/// load, steps `FD_STEP` of the creepage (x, y: of |γ_xy|; spin: of max(|γ_sp|, |γ_xy|/a))
-/// and of N₀: the local slope. Where the solution sits on a kink of the creep curve
-/// (full-slip onset, or an element of FASTSIM's grid changing between adhesion and slip),
-/// the iterations alternate across it and the backtracking halves the overshoot.
+/// The contact forces' Jacobian at the current state: the exact Hertz slope dN/dΔu₃ and the
+/// exact derivatives of the tangential law in the three relative velocities and in the load
+/// ([`TimeContact::tangential_jacobian`]: one evaluation with the Jacobian per contact), i.e.
+/// the slope of the discrete FASTSIM force at the state. Where the solution sits on a kink of
+/// the creep curve (full-slip onset, or an element of FASTSIM's grid changing between
+/// adhesion and slip), the iterations alternate across it and the backtracking halves the
+/// overshoot.
 fn jacobian(
     contacts: &[TimeContact],
     du: &[f64; ND],
     dv: &[f64; ND],
-    state: &[ContactSample; 2],
     t: f64,
 ) -> Result<(Mat8, Mat8)> {
     let mut ju = [[0.0; ND]; ND];
     let mut jv = [[0.0; ND]; ND];
     for (k, c) in contacts.iter().enumerate() {
-        let err = |cause| TimeError::Contact {
-            contact: c.index,
-            time_s: t,
-            cause,
-        };
         let idx = [4 * k, 4 * k + 1, 4 * k + 3];
         let n_idx = 4 * k + 2;
         let (n, dn) = c.normal(du[n_idx]);
         ju[n_idx][n_idx] = -dn;
-        let v = [dv[idx[0]], dv[idx[1]], dv[idx[2]]];
-        let f = state[k].tangential;
-        let g = state[k].creepage;
-        let gxy = g[0].hypot(g[1]).max(1e-6);
-        let a = c.semi_axis_a_m().map_err(err)?;
-        let scales = [gxy, gxy, g[2].abs().max(gxy / a)];
-        for j in 0..3 {
-            let step = FD_STEP * c.speed() * scales[j];
-            let mut w = v;
-            w[j] += step;
-            let fj = c.tangential(n, &w).map_err(err)?.tangential;
-            for r in 0..3 {
-                jv[idx[r]][idx[j]] = (fj[r] - f[r]) / step;
+        let j = c
+            .tangential_jacobian(n, &[dv[idx[0]], dv[idx[1]], dv[idx[2]]])
+            .map_err(|cause| TimeError::Contact {
+                contact: c.index,
+                time_s: t,
+                cause,
+            })?;
+        for r in 0..3 {
+            for s in 0..3 {
+                jv[idx[r]][idx[s]] = j[r][s];
             }
-        }
-        if n > 0.0 {
-            let dn_step = FD_STEP * c.n0;
-            let fn_ = c.tangential(n + dn_step, &v).map_err(err)?.tangential;
-            for r in 0..3 {
-                ju[idx[r]][n_idx] = (fn_[r] - f[r]) / dn_step * dn;
-            }
+            ju[idx[r]][n_idx] = j[r][3] * dn;
         }
     }
     Ok((ju, jv))

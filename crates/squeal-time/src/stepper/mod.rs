@@ -11,13 +11,17 @@
 //! step's force). The implicit equation `f = F(Δu* + C_u f, Δv* + C_v f) − F₀` is solved by
 //! Newton iterations `f ← f + (I − JC)⁻¹ R(f)`, J starting as the linearised law's Jacobian
 //! at the steady state (exact in one step for the linearised law) and refreshed from the
-//! actual law (exact Hertz slope, forward differences of FASTSIM) when an iteration
+//! actual law (exact Hertz slope, FASTSIM's exact derivatives) when an iteration
 //! contracts by less than 4 — e.g. a contact that sticks, whose creep stiffness is orders of
 //! magnitude above the full-slip slope while the rail's direct feedthrough couples it to the
 //! force of the same step — with backtracking on the scaled residual (Nocedal & Wright,
 //! Numerical Optimization, 2nd ed., Sect. 3.1, sufficient decrease with halving). Iterations
 //! start from the linear extrapolation of the last two forces and stop when the correction
-//! is below `tolerance` of the force scale (N₀ for forces, N₀ a for the spin moment). The
+//! is below `tolerance` of the force scale (N₀ for forces, N₀ a for the spin moment): the
+//! test is on the Newton correction computed from the last iterate's residual, so a step
+//! costs at least one evaluation of each contact's law, plus one for each iteration, each
+//! backtracking trial and each refresh (an evaluation with the Jacobian), counted in
+//! [`SolverStats`] as `law_evaluations` (per contact). The
 //! scheme is the trapezoidal rule for the coupling and exact for the modes: second order,
 //! time-symmetric (no numerical damping or growth of first order), stable at any step for
 //! the modes; the step only sets the accuracy of the coupling (tests: convergence of
@@ -47,8 +51,6 @@ use squeal_loop::{CaseModel, StackedSelectors};
 
 /// Length of the window at the start whose levels are the reference of growth, s.
 pub const INITIAL_WINDOW_S: f64 = 0.02;
-/// Relative step of the finite differences of the contact law.
-const FD_STEP: f64 = 1e-6;
 /// Jacobian refreshes allowed per step.
 const MAX_REFRESHES: usize = 8;
 
