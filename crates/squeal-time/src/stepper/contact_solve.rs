@@ -20,7 +20,8 @@ struct Iterate {
 
 impl Stepper<'_> {
     /// Contact solve: the end-of-step force f of `f = F(Δu* + C_u f, Δv* + C_v f) − F₀` by
-    /// Newton iterations from the linear extrapolation of the last two forces, each step
+    /// Newton iterations from the quadratic extrapolation of the last three forces
+    /// (`3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) on a smooth history), each step
     /// backtracked on the scaled residual (FASTSIM's slope jumps between adhesion and slip
     /// can make a full step overshoot), the Newton matrix refreshed from the actual contact
     /// Jacobian when an iteration contracts by less than 4.
@@ -28,7 +29,7 @@ impl Stepper<'_> {
         let nd = self.nd;
         let mut g = [0.0; ND];
         for i in 0..nd {
-            g[i] = 2.0 * self.f[i] - self.f_prev[i];
+            g[i] = 3.0 * (self.f[i] - self.f_prev[i]) + self.f_prev2[i];
         }
         let mut refreshes = 0;
         let mut it = self.iterate(pred, &g, t)?;

@@ -16,7 +16,8 @@
 //! magnitude above the full-slip slope while the rail's direct feedthrough couples it to the
 //! force of the same step — with backtracking on the scaled residual (Nocedal & Wright,
 //! Numerical Optimization, 2nd ed., Sect. 3.1, sufficient decrease with halving). Iterations
-//! start from the linear extrapolation of the last two forces and stop when the correction
+//! start from the quadratic extrapolation of the last three forces (`3 f_n − 3 f_{n−1} +
+//! f_{n−2}`, error O(h³) where the force is smooth) and stop when the correction
 //! is below `tolerance` of the force scale (N₀ for forces, N₀ a for the spin moment): the
 //! test is on the Newton correction computed from the last iterate's residual, so a step
 //! costs at least one evaluation of each contact's law, plus one for each iteration, each
@@ -99,9 +100,10 @@ pub(crate) struct Stepper<'c> {
     h: f64,
     tolerance: f64,
     max_iterations: usize,
-    /// Dynamic contact force F − F₀ at the last two step ends.
+    /// Dynamic contact force F − F₀ at the last three step ends.
     f: [f64; ND],
     f_prev: [f64; ND],
+    f_prev2: [f64; ND],
     /// The contacts at the last contact evaluation of the step.
     details: [ContactSample; 2],
     /// Rail displacement and velocity at the reference point, and the force on it.
@@ -166,6 +168,7 @@ impl<'c> Stepper<'c> {
             max_iterations: params.max_iterations,
             f: [0.0; ND],
             f_prev: [0.0; ND],
+            f_prev2: [0.0; ND],
             details: [ContactSample::default(); 2],
             ur: [0.0; 6],
             vr: [0.0; 6],
@@ -182,6 +185,7 @@ impl<'c> Stepper<'c> {
         }
         (s.f, s.details) = s.contact_forces(&[0.0; ND], &vw, 0.0)?;
         s.f_prev = s.f;
+        s.f_prev2 = s.f;
         Ok(s)
     }
 
@@ -217,6 +221,7 @@ impl<'c> Stepper<'c> {
     /// end-of-step state, `x = x* + b f`, with the force on the rail `r = −Sᵀ f`.
     fn commit(&mut self, g: [f64; ND], pred: &Prediction) {
         let nd = self.nd;
+        self.f_prev2 = self.f_prev;
         self.f_prev = self.f;
         self.f = g;
         for m in &mut self.modes {
