@@ -13,6 +13,7 @@ use crate::closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
 use crate::crossings::{Pole, ScanParams, scan};
 use crate::eig_small::eigenvector;
 use crate::error::Result;
+use crate::loop_pole::pole_of_crossing;
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 
@@ -64,6 +65,9 @@ pub struct UnstableFrequency {
     pub sense: i8,
     /// The dominant wheel mode, when the eigenvector could be formed.
     pub mode: Option<ModeParticipation>,
+    /// The closed-loop pole the crossing leads to ([`crate::pole_of_crossing`]); present on
+    /// a rigid rail.
+    pub pole: Option<ClosedLoopPole>,
 }
 
 /// What the analysis of one case found.
@@ -97,13 +101,20 @@ pub fn analyse(
     let unstable = outcome
         .crossings
         .iter()
-        .map(|c| UnstableFrequency {
-            frequency_hz: c.frequency_hz,
-            re_lambda: c.re_lambda,
-            sense: c.sense,
-            mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
+        .map(|c| {
+            Ok(UnstableFrequency {
+                frequency_hz: c.frequency_hz,
+                re_lambda: c.re_lambda,
+                sense: c.sense,
+                mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
+                pole: if case.rigid_rail() {
+                    Some(pole_of_crossing(case, c.frequency_hz, c.re_lambda)?)
+                } else {
+                    None
+                },
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let closed_loop = if params.closed_loop
         && case.rigid_rail()
         && case.wheel().modes().len() <= params.closed_loop_max_modes

@@ -232,6 +232,28 @@ impl<'a> CaseModel<'a> {
         Ok(assemble(&self.mobility(omega)?, &self.linearised))
     }
 
+    /// B, E and G continued to complex frequency `s` (1/s): the wheel's modal sum in its
+    /// Laplace form ([`ContactModes::mobility_at`]), the Hertz springs `s/k_H`, and the rail
+    /// when it is rigid; `None` at an exactly singular normal block. A continuous track has
+    /// no continuation here (its mobility is a table over real frequency): an error.
+    pub fn open_loop_at(&self, s: C) -> Result<Option<LoopMatrices>> {
+        if !self.rigid_rail() {
+            return Err(crate::error::invalid(
+                "track",
+                "the open loop at complex frequency needs a rigid track (model \"rigid\")",
+            ));
+        }
+        let mut y = [[C::new(0.0, 0.0); 8]; 8];
+        self.wheel
+            .mobility_at(s, &mut y)
+            .map_err(crate::error::wheel_error("wheel.modal_model"))?;
+        for (k, a) in self.active.iter().enumerate() {
+            let n = DOFS_PER_CONTACT * k + 2;
+            y[n][n] += s / a.linearisation.state.hertz.stiffness_n_per_m;
+        }
+        Ok(assemble(&y, &self.linearised))
+    }
+
     /// The linearised contact laws in loop order.
     pub fn linearised_laws(&self) -> &[LinearisedContact] {
         &self.linearised

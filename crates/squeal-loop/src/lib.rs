@@ -51,6 +51,7 @@ mod damping_report;
 mod eig_small;
 mod error;
 mod frequency_grid;
+mod loop_pole;
 mod occurrence;
 mod open_loop;
 mod provenance;
@@ -72,6 +73,7 @@ pub use damping_report::{DampingReport, DampingSearch, ModeFraction, Unreachable
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
 pub use frequency_grid::frequency_grid;
+pub use loop_pole::{MAX_ITERATIONS, MAX_STEP, pole_of_crossing};
 pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,
     mode_occurrence, tone_occurrence,

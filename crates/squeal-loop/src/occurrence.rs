@@ -37,6 +37,15 @@ pub struct ModeOccurrence {
     pub mean_squeal_hz: f64,
     /// Lowest, median and highest frequency of its crossings, Hz.
     pub squeal_hz_range: [f64; 3],
+    /// Lowest, median and highest growth rate of the closed-loop poles of its crossings,
+    /// 1/s (`None` when none of its crossings has a pole: a continuous track).
+    pub growth_rate_per_s_range: Option<[f64; 3]>,
+}
+
+/// Lowest, median (the upper one of an even count) and highest of a non-empty list.
+fn spread(v: &mut [f64]) -> [f64; 3] {
+    v.sort_by(f64::total_cmp);
+    [v[0], v[v.len() / 2], v[v.len() - 1]]
 }
 
 /// Occurrence of squeal near a given tone (e.g. a measured one).
@@ -155,6 +164,7 @@ pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccur
         .collect();
     let mut cases = vec![0usize; mode_hz.len()];
     let mut freqs: Vec<Vec<f64>> = vec![Vec::new(); mode_hz.len()];
+    let mut growth: Vec<Vec<f64>> = vec![Vec::new(); mode_hz.len()];
     for r in records {
         let Ok(a) = &r.outcome else { continue };
         let mut seen = vec![false; mode_hz.len()];
@@ -163,6 +173,7 @@ pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccur
                 let g = group[m.index];
                 seen[g] = true;
                 freqs[g].push(u.frequency_hz);
+                growth[g].extend(u.pole.map(|p| p.growth_rate_per_s));
             }
         }
         for (c, s) in cases.iter_mut().zip(seen) {
@@ -173,14 +184,15 @@ pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccur
         .filter(|&i| cases[i] > 0)
         .map(|i| {
             let f = &mut freqs[i];
-            f.sort_by(f64::total_cmp);
+            let g = &mut growth[i];
             ModeOccurrence {
                 mode_index: i,
                 mode_hz: mode_hz[i],
                 cases: cases[i],
                 fraction: cases[i] as f64 / n,
                 mean_squeal_hz: f.iter().sum::<f64>() / f.len() as f64,
-                squeal_hz_range: [f[0], f[f.len() / 2], f[f.len() - 1]],
+                squeal_hz_range: spread(f),
+                growth_rate_per_s_range: (!g.is_empty()).then(|| spread(g)),
             }
         })
         .collect();
@@ -209,6 +221,7 @@ mod tests {
                     frequency_hz: 1000.0,
                     share: 1.0,
                 }),
+                pole: None,
             })
             .collect();
         CaseRecord {

@@ -75,6 +75,14 @@ pub struct UnstableEntry {
     /// Share of the dominant mode in Σ |q̇_m|², in (0, 1] (null if not named).
     #[serde(deserialize_with = "nullable")]
     pub mode_share: Option<f64>,
+    /// Growth rate Re s of the closed-loop pole the crossing leads to, 1/s (positive: the
+    /// tone grows as e^{σt}; null when the case has no complex-frequency model: a
+    /// continuous track).
+    #[serde(deserialize_with = "nullable")]
+    pub growth_rate_per_s: Option<f64>,
+    /// Frequency Im s / 2π of that pole, Hz (null as `growth_rate_per_s`).
+    #[serde(deserialize_with = "nullable")]
+    pub pole_frequency_hz: Option<f64>,
 }
 
 /// Occurrence attributed to one wheel mode, with the mode's labels.
@@ -99,6 +107,10 @@ pub struct ModeOccurrenceEntry {
     pub mean_squeal_hz: f64,
     /// Lowest, median and highest frequency of its crossings, Hz.
     pub squeal_hz_range: [f64; 3],
+    /// Lowest, median and highest growth rate of the closed-loop poles of its crossings,
+    /// 1/s (null when none has a pole: a continuous track).
+    #[serde(deserialize_with = "nullable")]
+    pub growth_rate_per_s_range: Option<[f64; 3]>,
 }
 
 /// A case that could not be analysed.
@@ -181,6 +193,8 @@ impl StudySummary {
                     mode_index: u.mode.map(|m| m.index),
                     mode_hz: u.mode.map(|m| m.frequency_hz),
                     mode_share: u.mode.map(|m| m.share),
+                    growth_rate_per_s: u.pole.map(|p| p.growth_rate_per_s),
+                    pole_frequency_hz: u.pole.map(|p| p.frequency_hz),
                 })
             })
             .collect();
@@ -207,6 +221,7 @@ impl StudySummary {
                     fraction: m.fraction,
                     mean_squeal_hz: m.mean_squeal_hz,
                     squeal_hz_range: m.squeal_hz_range,
+                    growth_rate_per_s_range: m.growth_rate_per_s_range,
                 }
             })
             .collect();

@@ -249,3 +249,41 @@ fn open_loop_crossings_match_closed_loop_poles() {
         "too few near-neutral unstable poles to test: {near_neutral}"
     );
 }
+
+/// The Newton pole of every crossing (the open loop continued to complex s, λ(s) = 1) is a
+/// pole of the state-space closed loop, an independent formulation: the same s to 1e-6 of
+/// |s| (the state-space eigensolve itself is accurate to some 1e-9 of |s| here: ε‖A‖ with
+/// ‖A‖ ≈ ω², times the conditioning of the unbalanced first-order form).
+#[test]
+fn newton_poles_of_the_crossings_are_state_space_poles() {
+    let mut matched = 0;
+    for (trial, t) in trials(60).iter().enumerate() {
+        let a = run(&t.scenario(1.0));
+        let poles = a.closed_loop.clone().unwrap();
+        for u in &a.unstable {
+            let p = u.pole.expect("a rigid rail gives every crossing its pole");
+            let s = num_complex::Complex64::new(p.growth_rate_per_s, p.frequency_hz);
+            let nearest = poles
+                .iter()
+                .min_by(|x, y| {
+                    let d = |q: &squeal_loop::ClosedLoopPole| {
+                        (num_complex::Complex64::new(q.growth_rate_per_s, q.frequency_hz) - s)
+                            .norm()
+                    };
+                    d(x).total_cmp(&d(y))
+                })
+                .unwrap();
+            let sp = 2.0 * std::f64::consts::PI * nearest.frequency_hz;
+            let ds = num_complex::Complex64::new(
+                p.growth_rate_per_s - nearest.growth_rate_per_s,
+                2.0 * std::f64::consts::PI * (p.frequency_hz - nearest.frequency_hz),
+            );
+            assert!(
+                ds.norm() <= 1e-6 * sp,
+                "trial {trial}, crossing {u:?}: Newton {p:?}, state space {nearest:?}"
+            );
+            matched += 1;
+        }
+    }
+    assert!(matched >= 20, "only {matched} crossings tested");
+}

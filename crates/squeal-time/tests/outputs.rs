@@ -104,12 +104,14 @@ fn limit_cycle_outputs() {
             re_lambda: 2.0,
             sense: 1,
             mode: None,
+            pole: None,
         },
         UnstableFrequency {
             frequency_hz: 3900.0,
             re_lambda: 2.0,
             sense: 1,
             mode: None,
+            pole: None,
         },
     ];
     let g = sim.crossing_growth(&crossings, &GrowthParams::default());
@@ -128,12 +130,14 @@ fn limit_cycle_outputs() {
             re_lambda: 2.0,
             sense: 1,
             mode: Some(mode),
+            pole: None,
         },
         UnstableFrequency {
             frequency_hz: 1491.0,
             re_lambda: 2.0,
             sense: 1,
             mode: None,
+            pole: None,
         },
     ];
     let g = sim.crossing_growth(&shifted, &GrowthParams::default());
@@ -260,6 +264,7 @@ fn case_report_collects_the_outputs() {
         re_lambda: 2.0,
         sense: 1,
         mode: None,
+        pole: None,
     }];
     let r = sim.report(&crossings, &ReportParams::default()).unwrap();
     let tone = r.dominant_tone.unwrap();

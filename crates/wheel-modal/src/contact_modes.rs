@@ -375,6 +375,61 @@ impl ContactModes {
         Ok(())
     }
 
+    /// The contact-frame wheel mobility continued to complex frequency `s` (1/s, Laplace
+    /// variable) into `out`, the same layout as [`ContactModes::mobility`]:
+    /// ```text
+    /// Y_ij(s) = sum_m s psi_im psi_jm / (s^2 + 2 zeta_m w_m s + w_m^2) [+ s (S C S^T)_ij]
+    /// ```
+    /// the Laplace form of the same viscously damped modal sum (mass-normalised modes, the
+    /// velocity per unit force), analytic away from the modal poles; at `s = i w` it is
+    /// [`ContactModes::mobility`] at `w`. Used to follow a closed-loop pole off the real
+    /// frequency axis. `|s|` is limited like `omega` ([`crate::MAX_OMEGA_RAD_S`]).
+    pub fn mobility_at(
+        &self,
+        s: Complex64,
+        out: &mut ContactMatrix,
+    ) -> Result<(), WheelModalError> {
+        check_omega(s.norm())?;
+        let n = 4 * self.contacts;
+        let mut sum = [Complex64::new(0.0, 0.0); MAX_PRODUCTS];
+        let np = n * (n + 1) / 2;
+        for ((products, &wm), &bm) in self
+            .products
+            .chunks_exact(np)
+            .zip(&self.pole_omega)
+            .zip(&self.pole_two_zeta_omega)
+        {
+            let h = s / (s * s + bm * s + wm * wm);
+            for (acc, &p) in sum.iter_mut().zip(products) {
+                *acc += h * p;
+            }
+        }
+        if !sum.iter().all(|v| v.is_finite()) {
+            return Err(WheelModalError::Argument {
+                field: "s",
+                value: s.im,
+                allowed: "a complex frequency off the poles of the wheel modes",
+            });
+        }
+        *out = [[Complex64::new(0.0, 0.0); MAX_DOFS]; MAX_DOFS];
+        let mut k = 0;
+        for i in 0..n {
+            for j in i..n {
+                out[i][j] = sum[k];
+                out[j][i] = sum[k];
+                k += 1;
+            }
+        }
+        if let Some(c) = &self.residual {
+            for i in 0..n {
+                for j in 0..n {
+                    out[i][j] += s * c[i][j];
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// [`ContactModes::mobility`] on a grid of angular frequencies (rad/s).
     pub fn on_grid(&self, omegas_rad_s: &[f64]) -> Result<Vec<ContactMatrix>, WheelModalError> {
         omegas_rad_s

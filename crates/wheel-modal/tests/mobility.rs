@@ -395,6 +395,41 @@ proptest! {
         }}
     }
 
+    /// The Laplace form on the imaginary axis is the frequency-domain mobility (to the
+    /// rounding of the two evaluations), and off the axis it is the modal sum over every
+    /// mode (no pole sharing), s ψψᵀ/(s² + 2ζω_m s + ω_m²) [+ s C].
+    #[test]
+    fn mobility_at_complex_frequency_continues_the_mobility(
+        model in random_model(), c1 in random_contact(), c2 in random_contact(), two in any::<bool>(),
+        f in 1.0f64..8000.0, growth in -0.05f64..0.05,
+    ) {
+        let w = 2.0 * PI * f;
+        let contacts: Vec<ContactPoint> = if two { vec![c1, c2] } else { vec![c1] };
+        let cm = ContactModes::new(&model, &contacts).unwrap();
+        let n = 4 * contacts.len();
+        let mut on_axis = zero8();
+        cm.mobility(w, &mut on_axis).unwrap();
+        let mut laplace = zero8();
+        cm.mobility_at(Complex64::new(0.0, w), &mut laplace).unwrap();
+        let s = Complex64::new(growth * w, w);
+        let mut off_axis = zero8();
+        cm.mobility_at(s, &mut off_axis).unwrap();
+        let residual = cm.residual_flexibility();
+        for i in 0..n { for j in 0..n {
+            let scale: f64 = cm.modes().iter().map(|m| {
+                let hs = s / (s * s + 2.0 * m.damping_ratio * m.omega_rad_s * s + m.omega_rad_s * m.omega_rad_s);
+                let hw = Complex64::new(0.0, w) / (m.omega_rad_s * m.omega_rad_s - w * w + Complex64::new(0.0, 2.0 * m.damping_ratio * m.omega_rad_s * w));
+                (hs.norm() + hw.norm()) * (m.shape[i] * m.shape[j]).abs()
+            }).sum::<f64>() + residual.map_or(0.0, |c| s.norm() * c[i][j].abs());
+            let tol = (8.0 * model.modes().len() as f64 + 64.0) * EPS * scale;
+            prop_assert!((laplace[i][j] - on_axis[i][j]).norm() <= tol, "({i},{j}) at s = i w: {} vs {}", laplace[i][j], on_axis[i][j]);
+            let direct: Complex64 = cm.modes().iter().map(|m| {
+                s * m.shape[i] * m.shape[j] / (s * s + 2.0 * m.damping_ratio * m.omega_rad_s * s + m.omega_rad_s * m.omega_rad_s)
+            }).sum::<Complex64>() + residual.map_or(Complex64::new(0.0, 0.0), |c| s * c[i][j]);
+            prop_assert!((off_axis[i][j] - direct).norm() <= tol, "({i},{j}) at s = {s}: {} vs {direct}", off_axis[i][j]);
+        }}
+    }
+
     #[test]
     fn grid_evaluation_equals_pointwise(model in random_model(), c1 in random_contact(), fs in prop::collection::vec(1.0f64..8000.0, 1..8)) {
         let ws: Vec<f64> = fs.iter().map(|f| 2.0 * PI * f).collect();

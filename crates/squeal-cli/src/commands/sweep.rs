@@ -118,7 +118,9 @@ fn mode_table(summary: &StudySummary) -> String {
 }
 
 fn unstable_csv(records: &[CaseRecord]) -> String {
-    let mut s = String::from("case,frequency_hz,re_lambda,sense,mode_index,mode_hz,mode_share\n");
+    let mut s = String::from(
+        "case,frequency_hz,re_lambda,sense,mode_index,mode_hz,mode_share,growth_rate_per_s,pole_frequency_hz\n",
+    );
     for r in records {
         let Ok(a) = &r.outcome else { continue };
         for u in &a.unstable {
@@ -130,9 +132,15 @@ fn unstable_csv(records: &[CaseRecord]) -> String {
                 ),
                 None => (String::new(), String::new(), String::new()),
             };
+            let (gr, pf) = u.pole.map_or((String::new(), String::new()), |p| {
+                (
+                    format!("{}", p.growth_rate_per_s),
+                    format!("{}", p.frequency_hz),
+                )
+            });
             let _ = writeln!(
                 s,
-                "{},{},{},{},{mi},{mh},{ms}",
+                "{},{},{},{},{mi},{mh},{ms},{gr},{pf}",
                 r.index, u.frequency_hz, u.re_lambda, u.sense
             );
         }
