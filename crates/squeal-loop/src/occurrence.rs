@@ -183,7 +183,9 @@ pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccur
     let mut out: Vec<ModeOccurrence> = (0..mode_hz.len())
         .filter(|&i| cases[i] > 0)
         .map(|i| {
-            let f = &mut freqs[i];
+            // Sorted before the mean: the sum in rising order, as always.
+            let squeal_hz_range = spread(&mut freqs[i]);
+            let f = &freqs[i];
             let g = &mut growth[i];
             ModeOccurrence {
                 mode_index: i,
@@ -191,7 +193,7 @@ pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccur
                 cases: cases[i],
                 fraction: cases[i] as f64 / n,
                 mean_squeal_hz: f.iter().sum::<f64>() / f.len() as f64,
-                squeal_hz_range: spread(f),
+                squeal_hz_range,
                 growth_rate_per_s_range: (!g.is_empty()).then(|| spread(g)),
             }
         })
