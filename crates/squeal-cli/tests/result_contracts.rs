@@ -227,6 +227,24 @@ fn sweep_summary_round_trips_and_matches_its_schema() {
         &broken,
         "unstable[0]: missing field `mode_index`",
     );
+    // A summary written before the closed-loop pole fields existed still reads (as null).
+    let mut older = written.clone();
+    for entry in older["unstable"].as_array_mut().unwrap() {
+        let entry = entry.as_object_mut().unwrap();
+        assert!(entry.remove("growth_rate_per_s").is_some());
+        assert!(entry.remove("pole_frequency_hz").is_some());
+    }
+    for entry in older["occurrence_by_mode"].as_array_mut().unwrap() {
+        assert!(
+            entry
+                .as_object_mut()
+                .unwrap()
+                .remove("growth_rate_per_s_range")
+                .is_some()
+        );
+    }
+    let read = StudySummary::from_json(&older.to_string()).unwrap();
+    assert!(read.unstable.iter().all(|u| u.growth_rate_per_s.is_none()));
 }
 
 /// `squeal simulate --from-sweep` on a sweep directory holding `summary` fails with a
