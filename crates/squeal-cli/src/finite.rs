@@ -171,49 +171,49 @@ impl ser::Serializer for FiniteWalker {
     }
 }
 
-impl ser::SerializeSeq for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
+// The compound parts of a value walk their elements with the same walker; serde's traits
+// differ only in their names and in whether a field name comes along.
+macro_rules! walk_elements {
+    ($($part:ident::$method:ident),*) => {$(
+        impl ser::$part for FiniteWalker {
+            type Ok = ();
+            type Error = NotFinite;
+            fn $method<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
+                v.serialize(FiniteWalker)
+            }
+            fn end(self) -> Result<(), NotFinite> {
+                Ok(())
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeTuple for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
+macro_rules! walk_named_fields {
+    ($($part:ident),*) => {$(
+        impl ser::$part for FiniteWalker {
+            type Ok = ();
+            type Error = NotFinite;
+            fn serialize_field<T: Serialize + ?Sized>(
+                &mut self,
+                _: &'static str,
+                v: &T,
+            ) -> Result<(), NotFinite> {
+                v.serialize(FiniteWalker)
+            }
+            fn end(self) -> Result<(), NotFinite> {
+                Ok(())
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeTupleStruct for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
-}
-
-impl ser::SerializeTupleVariant for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
-}
+walk_elements!(
+    SerializeSeq::serialize_element,
+    SerializeTuple::serialize_element,
+    SerializeTupleStruct::serialize_field,
+    SerializeTupleVariant::serialize_field
+);
+walk_named_fields!(SerializeStruct, SerializeStructVariant);
 
 impl ser::SerializeMap for FiniteWalker {
     type Ok = ();
@@ -224,36 +224,6 @@ impl ser::SerializeMap for FiniteWalker {
         k.serialize(FiniteWalker)
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
-}
-
-impl ser::SerializeStruct for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_field<T: Serialize + ?Sized>(
-        &mut self,
-        _: &'static str,
-        v: &T,
-    ) -> Result<(), NotFinite> {
-        v.serialize(FiniteWalker)
-    }
-    fn end(self) -> Result<(), NotFinite> {
-        Ok(())
-    }
-}
-
-impl ser::SerializeStructVariant for FiniteWalker {
-    type Ok = ();
-    type Error = NotFinite;
-    fn serialize_field<T: Serialize + ?Sized>(
-        &mut self,
-        _: &'static str,
-        v: &T,
-    ) -> Result<(), NotFinite> {
         v.serialize(FiniteWalker)
     }
     fn end(self) -> Result<(), NotFinite> {
