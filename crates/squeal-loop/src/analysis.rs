@@ -65,8 +65,8 @@ pub struct UnstableFrequency {
     pub sense: i8,
     /// The dominant wheel mode, when the eigenvector could be formed.
     pub mode: Option<ModeParticipation>,
-    /// The closed-loop pole the crossing leads to ([`crate::pole_of_crossing`]); present on
-    /// a rigid rail.
+    /// The closed-loop pole the crossing leads to ([`crate::pole_of_crossing`]), on any
+    /// track (an elastic rail through its rational fit).
     pub pole: Option<ClosedLoopPole>,
 }
 
@@ -107,11 +107,7 @@ pub fn analyse(
                 re_lambda: c.re_lambda,
                 sense: c.sense,
                 mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
-                pole: if case.rigid_rail() {
-                    Some(pole_of_crossing(case, c.frequency_hz, c.re_lambda)?)
-                } else {
-                    None
-                },
+                pole: Some(pole_of_crossing(case, c.frequency_hz, c.re_lambda)?),
             })
         })
         .collect::<Result<_>>()?;

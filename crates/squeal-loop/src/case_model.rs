@@ -14,7 +14,7 @@ use contact_fastsim::{
 };
 use num_complex::Complex64 as C;
 use squeal_frames::{ContactPoint, congruence};
-use track_mobility::RailMobilityTable;
+use track_mobility::{RailFit, RailMobilityTable};
 use wheel_modal::{ContactModes, ContactShapes, WheelModalError, WheelModel};
 
 /// One contact of a case, in SI units.
@@ -77,6 +77,16 @@ pub struct ActiveContact {
 /// k's [`ContactPoint::selector`], rows past the active contacts are zero.
 pub type StackedSelectors = [[f64; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
 
+/// An elastic rail as a case sees it: tabulated on the frequency axis (the criterion, as the
+/// paper) and as a rational fit off it (closed-loop poles at complex frequency).
+#[derive(Debug, Clone, Copy)]
+pub struct ElasticRail<'a> {
+    /// The track models' mobility, tabulated over the band.
+    pub table: &'a RailMobilityTable,
+    /// Its causal rational fit (error in band: [`RailFit::report`]).
+    pub fit: &'a RailFit,
+}
+
 /// The model of one case: its drawn input, the wheel at the contacts, the contact laws and
 /// the rail; everything an analysis of the case needs.
 pub struct CaseModel<'a> {
@@ -87,7 +97,7 @@ pub struct CaseModel<'a> {
     linearised: Vec<LinearisedContact>,
     wheel: ContactModes,
     selectors: StackedSelectors,
-    rail: Option<&'a RailMobilityTable>,
+    rail: Option<ElasticRail<'a>>,
 }
 
 impl<'a> CaseModel<'a> {
@@ -96,7 +106,7 @@ impl<'a> CaseModel<'a> {
     pub fn new(
         input: &'a CaseInput,
         wheel: &'a WheelModel,
-        rail: Option<&'a RailMobilityTable>,
+        rail: Option<ElasticRail<'a>>,
         min_normal_force_n: f64,
     ) -> Result<Self> {
         let mut active = Vec::new();
@@ -209,8 +219,8 @@ impl<'a> CaseModel<'a> {
             .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         let rail = match &self.rail {
             None => zero,
-            Some(table) => {
-                let y0 = table.eval(omega)?;
+            Some(rail) => {
+                let y0 = rail.table.eval(omega)?;
                 congruence(&self.selectors, &y0, &self.selectors)
             }
         };
@@ -234,19 +244,22 @@ impl<'a> CaseModel<'a> {
 
     /// B, E and G continued to complex frequency `s` (1/s): the wheel's modal sum in its
     /// Laplace form ([`ContactModes::mobility_at`]), the Hertz springs `s/k_H`, and the rail
-    /// when it is rigid; `None` at an exactly singular normal block. A continuous track has
-    /// no continuation here (its mobility is a table over real frequency): an error.
+    /// (none when rigid; an elastic one through its rational fit, [`RailFit::mobility_at`],
+    /// so that at s = iω this is G(ω) up to the fit's error in band); `None` at an exactly
+    /// singular normal block.
     pub fn open_loop_at(&self, s: C) -> Result<Option<LoopMatrices>> {
-        if !self.rigid_rail() {
-            return Err(crate::error::invalid(
-                "track",
-                "the open loop at complex frequency needs a rigid track (model \"rigid\")",
-            ));
-        }
         let mut y = [[C::new(0.0, 0.0); 8]; 8];
         self.wheel
             .mobility_at(s, &mut y)
             .map_err(crate::error::wheel_error("wheel.modal_model"))?;
+        if let Some(rail) = &self.rail {
+            let yr = congruence(&self.selectors, &rail.fit.mobility_at(s), &self.selectors);
+            for (row, r) in y.iter_mut().zip(&yr) {
+                for (v, w) in row.iter_mut().zip(r) {
+                    *v += w;
+                }
+            }
+        }
         for (k, a) in self.active.iter().enumerate() {
             let n = DOFS_PER_CONTACT * k + 2;
             y[n][n] += s / a.linearisation.state.hertz.stiffness_n_per_m;

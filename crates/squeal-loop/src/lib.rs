@@ -61,7 +61,8 @@ mod study_summary;
 
 pub use analysis::{AnalysisParams, CaseAnalysis, ModeParticipation, UnstableFrequency, analyse};
 pub use case_model::{
-    ActiveContact, CaseInput, CaseModel, ContactInput, StackedSelectors, total_mobility,
+    ActiveContact, CaseInput, CaseModel, ContactInput, ElasticRail, StackedSelectors,
+    total_mobility,
 };
 pub use closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
 pub use crossings::{Crossing, Pole, ScanOutcome, ScanParams, loci, scan};
@@ -73,7 +74,7 @@ pub use damping_report::{DampingReport, DampingSearch, ModeFraction, Unreachable
 pub use eig_small::{MAX_N, SmallMat, eigenvalues, eigenvector};
 pub use error::{LoopError, Result};
 pub use frequency_grid::frequency_grid;
-pub use loop_pole::{MAX_ITERATIONS, MAX_STEP, pole_of_crossing};
+pub use loop_pole::{MAX_HALVINGS, MAX_ITERATIONS, MAX_STEP, pole_of_crossing};
 pub use occurrence::{
     BandOccurrence, ModeOccurrence, ToneOccurrence, band_occurrence, bin_occurrence,
     mode_occurrence, tone_occurrence,

@@ -11,7 +11,12 @@
 //! eigenvalue of G(s) nearest the previous one, the derivative λ'(s) by a central difference
 //! along the real direction (λ is analytic in s away from the poles of G, so one direction
 //! gives the complex derivative), each step limited to [`MAX_STEP`] |s| (a far first guess
-//! with λ ≫ 1 cannot jump to another pole), at most [`MAX_ITERATIONS`] iterations.
+//! with λ ≫ 1 cannot jump to another pole) and halved (at most [`MAX_HALVINGS`] times)
+//! until |λ − 1| falls, at most [`MAX_ITERATIONS`] iterations. The backtracking matters on
+//! a lightly damped wheel: λ has a pole at each wheel mode's own pole, a few ζω to the left
+//! of the crossing, and a full Newton step from a strongly unstable crossing (Re λ ≈ 1.6)
+//! can land next to it, where the eigenvalue nearest the previous one is another branch
+//! (seen on 2 of the 450 cases of the 18 m curve before it was added).
 //!
 //! The pole found is the one the crossing points at: for a light instability the crossing
 //! lies within a few σ of the pole's frequency (docs/squeal-loop.md). Its real part is the
@@ -34,6 +39,11 @@ pub const MAX_STEP: f64 = 0.02;
 const STEP_TOLERANCE: f64 = 1e-12;
 /// Central-difference step of λ'(s), relative to |s|.
 const DIFFERENCE_STEP: f64 = 1e-7;
+/// Most halvings of one Newton step.
+pub const MAX_HALVINGS: usize = 30;
+/// |λ − 1| at which a step that cannot reduce it any more is taken as converged (rounding
+/// of the 6×6 eigenvalues, a few ε times the size of G's entries).
+const RESIDUAL_FLOOR: f64 = 1e-10;
 
 /// The eigenvalue of G(s) nearest `previous`.
 fn branch(case: &CaseModel, s: C, previous: C) -> Result<Option<C>> {
@@ -67,12 +77,10 @@ pub fn pole_of_crossing(
             ),
         )
     };
+    let at = |s: C, near: C| branch(case, s, near)?.ok_or_else(|| fail("G(s) could not be formed"));
     let mut s = C::new(0.0, 2.0 * PI * frequency_hz);
-    let mut lam = C::new(re_lambda, 0.0);
+    let mut lam = at(s, C::new(re_lambda, 0.0))?;
     for _ in 0..MAX_ITERATIONS {
-        let at =
-            |s: C, near: C| branch(case, s, near)?.ok_or_else(|| fail("G(s) could not be formed"));
-        lam = at(s, lam)?;
         let h = DIFFERENCE_STEP * s.norm();
         let derivative = (at(s + h, lam)? - at(s - h, lam)?) / (2.0 * h);
         let mut step = -(lam - 1.0) / derivative;
@@ -83,12 +91,36 @@ pub fn pole_of_crossing(
         if step.norm() > limit {
             step *= limit / step.norm();
         }
-        s += step;
         if step.norm() <= STEP_TOLERANCE * s.norm() {
+            s += step;
             return Ok(ClosedLoopPole {
                 frequency_hz: s.im / (2.0 * PI),
                 growth_rate_per_s: s.re,
             });
+        }
+        // Backtracking: the step is halved until |λ − 1| falls.
+        let mut next = None;
+        for _ in 0..MAX_HALVINGS {
+            let trial = at(s + step, lam)?;
+            if (trial - 1.0).norm() < (lam - 1.0).norm() {
+                next = Some(trial);
+                break;
+            }
+            step *= 0.5;
+        }
+        match next {
+            Some(trial) => {
+                s += step;
+                lam = trial;
+            }
+            // At the root to rounding no step can reduce |λ − 1| any more.
+            None if (lam - 1.0).norm() <= RESIDUAL_FLOOR => {
+                return Ok(ClosedLoopPole {
+                    frequency_hz: s.im / (2.0 * PI),
+                    growth_rate_per_s: s.re,
+                });
+            }
+            None => return Err(fail("no step along the Newton direction reduces |λ − 1|")),
         }
     }
     Err(fail(&format!(

@@ -3,14 +3,17 @@
 //! Case i draws its inputs from its own random stream seeded from (seed, i) and is analysed
 //! independently, so results do not depend on the thread count, the order of evaluation, or
 //! how many other cases run. Cases run in parallel with rayon; the rail mobility is
-//! tabulated once and shared.
+//! tabulated once and shared, and so is its rational fit (the rail at complex frequency, for
+//! the closed-loop poles: `track_mobility::RailFit`, the one the time domain realises).
 
 use crate::analysis::{CaseAnalysis, analyse};
-use crate::case_model::{CaseInput, CaseModel};
+use crate::case_model::{CaseInput, CaseModel, ElasticRail};
 use crate::error::{Result, invalid};
 use crate::scenario::{Drawn, Range, Scenario};
 use rayon::prelude::*;
-use track_mobility::{RailMobilityTable, TableParams};
+use track_mobility::{
+    MobilityParams, RailFit, RailFitParams, RailMobilityTable, TableParams, rail_mobility,
+};
 
 /// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
 /// its stack (and the OS refuses a few thousand).
@@ -32,32 +35,42 @@ pub struct CaseRecord {
 /// A scenario ready for its Monte Carlo.
 pub struct Study<'s> {
     scenario: &'s Scenario,
-    rail: Option<RailMobilityTable>,
+    rail: Option<(RailMobilityTable, RailFit)>,
 }
 
 impl<'s> Study<'s> {
-    /// Builds the shared rail table (none for a rigid track).
+    /// Builds the shared rail table and the rail's rational fit (neither for a rigid track;
+    /// both at once, on two threads when there are).
     pub fn new(scenario: &'s Scenario) -> Result<Self> {
         let track = scenario.track.build()?;
         let rail = if matches!(track, track_mobility::Track::Rigid) {
             None
         } else {
             let f = scenario.file.frequency_hz;
-            // A margin so that bisection at the ends stays inside the table.
-            let table = RailMobilityTable::new(
-                &track,
-                0.95 * f.min,
-                1.05 * f.max,
-                &TableParams::default(),
-            )?;
-            Some(table)
+            let (table, fit) = rayon::join(
+                // A margin so that bisection at the ends stays inside the table.
+                || RailMobilityTable::new(&track, 0.95 * f.min, 1.05 * f.max, &TableParams::default()),
+                // The band and settings of the time domain's rail (`squeal-time`), so that a
+                // closed-loop pole is the pole of the system `squeal simulate --linear`
+                // integrates.
+                || {
+                    let y = |omega| rail_mobility(&track, omega, &MobilityParams::default());
+                    RailFit::fit(y, f.min, f.max, &RailFitParams::default())
+                },
+            );
+            Some((table?, fit?))
         };
         Ok(Self { scenario, rail })
     }
 
     /// The shared rail table, if the track is not rigid.
     pub fn rail(&self) -> Option<&RailMobilityTable> {
-        self.rail.as_ref()
+        self.rail.as_ref().map(|(table, _)| table)
+    }
+
+    /// The rail's rational fit, if the track is not rigid.
+    pub fn rail_fit(&self) -> Option<&RailFit> {
+        self.rail.as_ref().map(|(_, fit)| fit)
     }
 
     /// The model of a resolved case.
@@ -65,7 +78,9 @@ impl<'s> Study<'s> {
         CaseModel::new(
             input,
             &self.scenario.wheel,
-            self.rail.as_ref(),
+            self.rail
+                .as_ref()
+                .map(|(table, fit)| ElasticRail { table, fit }),
             self.scenario.analysis.min_normal_force_n,
         )
     }

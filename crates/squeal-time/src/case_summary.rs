@@ -6,7 +6,7 @@
 use crate::contact::ContactModel;
 use crate::crossing_growth::CrossingGrowth;
 use crate::linear_growth::LinearTone;
-use crate::rail_model::RailFitReport;
+use track_mobility::RailFitReport;
 use crate::report::CaseReport;
 use crate::spectrum::ToneState;
 use crate::time_domain::{SimulationParams, TimeDomain};

@@ -30,35 +30,6 @@ pub enum TimeError {
     /// The rail mobility could not be evaluated.
     #[error("track: {0}")]
     Track(#[from] track_mobility::TrackError),
-    /// The rail's rational model does not represent the track model well enough.
-    #[error(
-        "track: the rail's fitted model (band {band_hz:?} Hz, {pole_pairs} pole pairs) is off \
-         by {error:.3} of the track model (allowed: {allowed}); raise rail.pole_pairs"
-    )]
-    RailFit {
-        /// The fit's largest relative error in band.
-        error: f64,
-        /// The largest accepted.
-        allowed: f64,
-        /// The fitted band, Hz.
-        band_hz: [f64; 2],
-        /// Pole pairs per group.
-        pole_pairs: usize,
-    },
-    /// The rail's rational model is not passive.
-    #[error(
-        "track: the rail's fitted model (band {band_hz:?} Hz, {pole_pairs} pole pairs) has a \
-         negative real part of {margin:e} of the largest Re Y (allowed: above −1e-6); change \
-         rail.pole_pairs or rail.low_factor"
-    )]
-    RailNotPassive {
-        /// Smallest eigenvalue of Re Y over the largest, from the passivity check.
-        margin: f64,
-        /// The fitted band, Hz.
-        band_hz: [f64; 2],
-        /// Pole pairs per group.
-        pole_pairs: usize,
-    },
     /// The implicit contact equations of one step did not converge.
     #[error(
         "the contact forces did not converge at t = {time_s} s after {iterations} iterations \

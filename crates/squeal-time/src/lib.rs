@@ -91,7 +91,6 @@ mod simulation;
 mod spectrum;
 mod stepper;
 mod time_domain;
-mod vector_fitting;
 
 pub use a_weighting::a_weighting_db;
 pub use case_summary::{
@@ -107,7 +106,6 @@ pub use radiation::{
     ModeSound, POWER_REFERENCE_W, PRESSURE_REFERENCE_PA, RadiationParams, Sound, SoundLine,
     axial_profile_factor, axial_radiation_efficiency, radial_radiation_efficiency,
 };
-pub use rail_model::{PASSIVITY_TOLERANCE, RailFitParams, RailFitReport, RailModel};
 pub use report::{CaseReport, ReportParams, SoundSummary};
 pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
 pub use spectrum::{
@@ -115,3 +113,5 @@ pub use spectrum::{
     VELOCITY_REFERENCE_M_S, write_spectra_csv,
 };
 pub use time_domain::{SimulationParams, TimeDomain};
+/// The rail's rational model (moved to `track-mobility`, where the loop uses it too).
+pub use track_mobility::{PASSIVITY_TOLERANCE, RailFit, RailFitParams, RailFitReport};

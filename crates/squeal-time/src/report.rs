@@ -8,7 +8,7 @@ use crate::energy::EnergyBalance;
 use crate::error::Result;
 use crate::linear_growth::LinearTone;
 use crate::radiation::{ModeSound, RadiationParams};
-use crate::rail_model::RailFitReport;
+use track_mobility::RailFitReport;
 use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::spectrum::Tone;
 use schemars::JsonSchema;

@@ -2,7 +2,7 @@
 //! 0, the power and energy terms, and the modal velocities of the analysis window; CSV
 //! writers for them.
 
-use crate::rail_model::RailFitReport;
+use track_mobility::RailFitReport;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::io::Write;

@@ -4,7 +4,8 @@
 //! Wheel: M mass-normalised modes, contact-frame shapes ψ_m (8 DOFs `x y z s` per contact),
 //! `q̈_m + 2ζ_mω_m q̇_m + ω_m² q_m = ψ_m · (F − F₀)`: the steady forces F₀ are carried by
 //! the steady (quasi-static) deflection, the modes carry the vibration. Rail: the fitted
-//! state-space model ([`crate::RailModel`]) at the rail reference point, driven by
+//! state-space realisation ([`crate::rail_model`]) of the rail's rational model
+//! ([`track_mobility::RailFit`]) at the rail reference point, driven by
 //! `r = −Sᵀ(F − F₀)` (S: the stacked contact selectors; the rail feels −F). Contacts:
 //! [`crate::ContactModel`] on the relative displacement and velocity
 //! `Δu = u_wheel − S u_rail`, `Δv = v_wheel − S v_rail`.
@@ -22,7 +23,8 @@
 
 use crate::contact::ContactModel;
 use crate::error::{Result, TimeError, check_range, invalid};
-use crate::rail_model::{RailFitParams, RailModel};
+use crate::rail_model::RailStepper;
+use track_mobility::{RailFit, RailFitParams};
 use crate::simulation::Simulation;
 use crate::stepper::{Recorder, Stepper};
 use squeal_loop::CaseModel;
@@ -84,7 +86,7 @@ impl Default for SimulationParams {
 pub struct TimeDomain {
     params: SimulationParams,
     time_step_s: f64,
-    rail: Option<RailModel>,
+    rail: Option<RailFit>,
 }
 
 impl TimeDomain {
@@ -147,7 +149,7 @@ impl TimeDomain {
             check_range("analysis_window_s", w, 0.0, false, params.duration_s, "s")?;
         }
         let track = scenario.track.build()?;
-        let rail = RailModel::for_track(&track, f.min, f.max, &params.rail)?;
+        let rail = RailFit::for_track(&track, f.min, f.max, &params.rail)?;
         Ok(Self {
             params,
             time_step_s: h,
@@ -166,7 +168,7 @@ impl TimeDomain {
     }
 
     /// The rail model (None: rigid track).
-    pub fn rail(&self) -> Option<&RailModel> {
+    pub fn rail(&self) -> Option<&RailFit> {
         self.rail.as_ref()
     }
 
@@ -204,7 +206,7 @@ impl TimeDomain {
                     .into(),
             });
         }
-        let rail = self.rail.as_ref().map(|r| r.discretise(h));
+        let rail = self.rail.as_ref().map(|r| RailStepper::new(r, h));
         let mut stepper = Stepper::new(case, &self.params, h, rail)?;
         let steps = self.steps();
         let mut recorder = Recorder::new(&self.params, h, steps, case.wheel().modes().len());

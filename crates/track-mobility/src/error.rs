@@ -32,6 +32,41 @@ pub enum TrackError {
         /// What failed.
         reason: String,
     },
+    /// A step of the rail's rational fit ([`crate::RailFit`]) failed numerically.
+    #[error("the rail's rational fit failed: {reason}")]
+    RailFitFailed {
+        /// What failed.
+        reason: String,
+    },
+    /// The rail's rational model does not represent the track model well enough.
+    #[error(
+        "the rail's fitted model (band {band_hz:?} Hz, {pole_pairs} pole pairs) is off by \
+         {error:.3} of the track model (allowed: {allowed}); raise rail.pole_pairs"
+    )]
+    RailFit {
+        /// The fit's largest relative error in band.
+        error: f64,
+        /// The largest accepted.
+        allowed: f64,
+        /// The fitted band, Hz.
+        band_hz: [f64; 2],
+        /// Pole pairs per group.
+        pole_pairs: usize,
+    },
+    /// The rail's rational model is not passive.
+    #[error(
+        "the rail's fitted model (band {band_hz:?} Hz, {pole_pairs} pole pairs) has a \
+         negative real part of {margin:e} of the largest Re Y (allowed: above −1e-6); change \
+         rail.pole_pairs or rail.low_factor"
+    )]
+    RailNotPassive {
+        /// Smallest eigenvalue of Re Y over the largest, from the passivity check.
+        margin: f64,
+        /// The fitted band, Hz.
+        band_hz: [f64; 2],
+        /// Pole pairs per group.
+        pole_pairs: usize,
+    },
 }
 
 /// `Ok(())` when `value` is finite and `> 0`, else [`TrackError::OutOfRange`].

@@ -22,6 +22,11 @@
 //!   shear centre to the reference point: symmetric (reciprocity), `Re Y` positive
 //!   semidefinite (passivity); the one-beam head yaw includes the warping rotation
 //!   `z_s theta'` ([`lateral`]). [`RailMobilityTable`] tabulates it for fast evaluation.
+//! * Rational fit (`rail_fit.rs`, `vector_fitting.rs`): [`RailFit`], a causal, passive
+//!   rational model of the mobility by vector fitting (Gustavsen & Semlyen 1999, Gustavsen
+//!   2006, Deschrijver et al. 2008; passivity after Gustavsen & Semlyen 2001), with its error
+//!   in band reported: the track at complex frequency (closed-loop poles) and in the time
+//!   domain (its state-space realisation in `squeal-time`).
 //!
 //! Assumptions: infinite, straight, uniform rail (the 18 m curve radius is large against the
 //! wavelengths above 100 Hz); continuous (smeared) support, so no pinned-pinned effects;
@@ -47,10 +52,12 @@ mod lateral;
 mod longitudinal;
 mod mobility;
 mod outline;
+mod rail_fit;
 mod section;
 mod support;
 mod table;
 mod track;
+mod vector_fitting;
 mod vertical;
 mod wavenumber;
 mod web;
@@ -63,6 +70,7 @@ pub use error::TrackError;
 pub use lateral::LateralBeam;
 pub use longitudinal::rod_receptance;
 pub use mobility::{LateralModel, MobilityParams, at_contacts, rail_mobility, uses_web_model};
+pub use rail_fit::{FitGroup, PASSIVITY_TOLERANCE, RailFit, RailFitParams, RailFitReport};
 pub use section::{
     BUILTIN_SECTIONS, OutlineProperties, PartProperties, RailSection, SectionParts,
     compute_builtin, properties_60e1, properties_grooved,
@@ -70,5 +78,6 @@ pub use section::{
 pub use support::{Ballast, Direction, DoubleLayer, EmbeddedLayer, Pad, Support};
 pub use table::{RailMobilityTable, TableParams};
 pub use track::{RailMaterial, SupportedRail, Track};
+pub use vector_fitting::FitPole;
 pub use vertical::{BeamTheory, BendingBeam, BendingReceptance};
 pub use web::TwoBeam;

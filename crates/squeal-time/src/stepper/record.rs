@@ -2,7 +2,7 @@
 
 use super::{INITIAL_WINDOW_S, Stepper};
 use crate::dense::{ND, dot};
-use crate::rail_model::RailFitReport;
+use track_mobility::RailFitReport;
 use crate::simulation::{ModalWindow, Sample, Simulation};
 use crate::time_domain::SimulationParams;
 use squeal_loop::CaseModel;

@@ -56,7 +56,7 @@ pub fn growth_and_frequency(t: &[f64], x: &[f64], t0: f64, t1: f64) -> (f64, f64
 /// mobilities: `Y^W(s) = Σ s ψψᵀ/(ω² + 2ζωs + s²)`, `S Y^R(s) Sᵀ`, `Y^C = s/k_H`.
 pub fn closed_loop_pole(
     model: &squeal_loop::CaseModel,
-    rail: Option<&squeal_time::RailModel>,
+    rail: Option<&squeal_time::RailFit>,
     s0: num_complex::Complex64,
 ) -> num_complex::Complex64 {
     use num_complex::Complex64 as C;

@@ -29,21 +29,27 @@
 //! reflected into the left half plane. A final least-squares solve with the poles fixed
 //! gives the residues. Rows are weighted by the caller (relative accuracy per sample).
 
-use crate::error::{Result, invalid};
+use crate::error::{TrackError, out_of_range};
 use faer::Mat;
 use faer::linalg::solvers::{Solve, SolveLstsq};
 use num_complex::Complex64 as C;
 
+type Result<T> = std::result::Result<T, TrackError>;
+
+fn failed(reason: String) -> TrackError {
+    TrackError::RailFitFailed { reason }
+}
+
 /// A pole: a real pole, or the upper member (Im > 0) of a conjugate pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Pole {
+pub struct FitPole {
     /// The pole, rad/s (Re < 0).
     pub a: C,
     /// A conjugate pair (the partner ā is implied).
     pub pair: bool,
 }
 
-impl Pole {
+impl FitPole {
     fn dims(&self) -> usize {
         if self.pair { 2 } else { 1 }
     }
@@ -52,7 +58,7 @@ impl Pole {
 /// The fitted model: poles and, per pole, one residue per entry.
 #[derive(Debug, Clone)]
 pub(crate) struct RationalFit {
-    pub poles: Vec<Pole>,
+    pub poles: Vec<FitPole>,
     /// `residues[p][e]`; real for real poles.
     pub residues: Vec<Vec<C>>,
 }
@@ -76,7 +82,7 @@ impl RationalFit {
 }
 
 /// Basis values at s: numerator (`s/(s−a)`) or σ (`1/(s−a)`) functions, real form.
-fn basis(poles: &[Pole], s: C, numerator: bool) -> Vec<C> {
+fn basis(poles: &[FitPole], s: C, numerator: bool) -> Vec<C> {
     let mut out = Vec::new();
     for p in poles {
         let f = |a: C| {
@@ -97,7 +103,7 @@ fn basis(poles: &[Pole], s: C, numerator: bool) -> Vec<C> {
     out
 }
 
-fn starting_poles(omega_lo: f64, omega_hi: f64, pairs: usize) -> Vec<Pole> {
+fn starting_poles(omega_lo: f64, omega_hi: f64, pairs: usize) -> Vec<FitPole> {
     (0..pairs)
         .map(|k| {
             let t = if pairs > 1 {
@@ -106,7 +112,7 @@ fn starting_poles(omega_lo: f64, omega_hi: f64, pairs: usize) -> Vec<Pole> {
                 0.5
             };
             let beta = omega_lo * (omega_hi / omega_lo).powf(t);
-            Pole {
+            FitPole {
                 a: C::new(-beta / 100.0, beta),
                 pair: true,
             }
@@ -117,9 +123,9 @@ fn starting_poles(omega_lo: f64, omega_hi: f64, pairs: usize) -> Vec<Pole> {
 /// One pole relocation of relaxed vector fitting (Gustavsen, IEEE Trans. Power Delivery
 /// 21(3), 2006, 1587–1592): `σ(s) = d₀ + Σ d_p φ̃_p(s)` with the normalisation
 /// `Re Σ_k σ(s_k) = K` as one extra row, so that d₀ is free.
-fn relocate(s: &[C], data: &[Vec<C>], weights: &[Vec<f64>], poles: &[Pole]) -> Result<Vec<Pole>> {
+fn relocate(s: &[C], data: &[Vec<C>], weights: &[Vec<f64>], poles: &[FitPole]) -> Result<Vec<FitPole>> {
     let k = s.len();
-    let np: usize = poles.iter().map(Pole::dims).sum();
+    let np: usize = poles.iter().map(FitPole::dims).sum();
     let num: Vec<Vec<C>> = s.iter().map(|&v| basis(poles, v, true)).collect();
     // σ basis with the constant as the last function.
     let sig: Vec<Vec<C>> = s
@@ -221,7 +227,7 @@ fn relocate(s: &[C], data: &[Vec<C>], weights: &[Vec<f64>], poles: &[Pole]) -> R
     }
     let z = m
         .eigenvalues()
-        .map_err(|e| invalid("rail", format!("{e:?}"), "a solvable pole relocation"))?;
+        .map_err(|e| failed(format!("pole relocation: {e:?}")))?;
     let mut next = Vec::new();
     for v in &z {
         let v = C::new(v.re, v.im);
@@ -231,23 +237,21 @@ fn relocate(s: &[C], data: &[Vec<C>], weights: &[Vec<f64>], poles: &[Pole]) -> R
             v.re
         };
         if v.im.abs() <= 1e-9 * v.norm() {
-            next.push(Pole {
+            next.push(FitPole {
                 a: C::new(re, 0.0),
                 pair: false,
             });
         } else if v.im > 0.0 {
-            next.push(Pole {
+            next.push(FitPole {
                 a: C::new(re, v.im),
                 pair: true,
             });
         }
     }
-    let dims: usize = next.iter().map(Pole::dims).sum();
+    let dims: usize = next.iter().map(FitPole::dims).sum();
     if dims != np || next.iter().any(|p| !p.a.is_finite()) {
-        return Err(invalid(
-            "rail",
-            "pole relocation",
-            "conjugate pairs from the eigen-solver",
+        return Err(failed(
+            "pole relocation: no conjugate pairs from the eigen-solver".into(),
         ));
     }
     next.sort_by(|x, y| x.a.im.total_cmp(&y.a.im));
@@ -264,7 +268,7 @@ fn lstsq(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
 fn lstsq_min_norm(a: &Mat<f64>, b: &Mat<f64>) -> Result<Mat<f64>> {
     let svd = a
         .thin_svd()
-        .map_err(|e| invalid("rail", format!("{e:?}"), "a solvable pole relocation"))?;
+        .map_err(|e| failed(format!("pole relocation: {e:?}")))?;
     let (u, sv, v) = (svd.U(), svd.S(), svd.V());
     let n = sv.dim();
     let smax = (0..n).map(|i| sv[i]).fold(0.0f64, f64::max);
@@ -296,10 +300,10 @@ pub(crate) fn fit(
         omegas.iter().copied().fold(0.0, f64::max),
     );
     if pairs == 0 || 4 * pairs > k || lo <= 0.0 {
-        return Err(invalid(
+        return Err(out_of_range(
             "rail.pole_pairs",
-            pairs,
-            format!("1 to {} (a quarter of the frequency samples)", k / 4),
+            pairs as f64,
+            &format!("1 to {} (a quarter of the frequency samples)", k / 4),
         ));
     }
     let mut poles = starting_poles(lo, hi, pairs);
@@ -307,7 +311,7 @@ pub(crate) fn fit(
         poles = relocate(s, data, weights, &poles)?;
     }
     // Residues with the poles fixed.
-    let np: usize = poles.iter().map(Pole::dims).sum();
+    let np: usize = poles.iter().map(FitPole::dims).sum();
     let num: Vec<Vec<C>> = s.iter().map(|&v| basis(&poles, v, true)).collect();
     let mut residues = vec![vec![C::new(0.0, 0.0); data.len()]; poles.len()];
     for (e, y) in data.iter().enumerate() {
@@ -352,7 +356,7 @@ pub(crate) fn enforce_passivity(
     grid: &[f64],
 ) -> Result<()> {
     let poles = fit.poles.clone();
-    let np: usize = poles.iter().map(Pole::dims).sum();
+    let np: usize = poles.iter().map(FitPole::dims).sum();
     let ne = entries.len();
     let n = np * ne;
     // Objective: Σ_e ‖W_e Φ Δc_e‖², Gram matrices per entry.
@@ -492,10 +496,8 @@ pub(crate) fn enforce_passivity(
         }
         set(fit, &c);
     }
-    Err(invalid(
-        "rail",
-        "passivity enforcement",
-        "a fit made passive within 30 corrections",
+    Err(failed(
+        "passivity enforcement: not passive after 30 corrections".into(),
     ))
 }
 
@@ -509,19 +511,19 @@ mod tests {
     fn recovers_a_rational_response() {
         let truth = RationalFit {
             poles: vec![
-                Pole {
+                FitPole {
                     a: C::new(-30.0, 2.0e3),
                     pair: true,
                 },
-                Pole {
+                FitPole {
                     a: C::new(-400.0, 9.0e3),
                     pair: true,
                 },
-                Pole {
+                FitPole {
                     a: C::new(-2.0e3, 2.5e4),
                     pair: true,
                 },
-                Pole {
+                FitPole {
                     a: C::new(-600.0, 0.0),
                     pair: false,
                 },
