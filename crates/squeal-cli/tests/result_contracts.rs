@@ -243,8 +243,11 @@ fn sweep_summary_round_trips_and_matches_its_schema() {
                 .is_some()
         );
     }
-    let read = StudySummary::from_json(&older.to_string()).unwrap();
+    let older = older.as_object_mut().unwrap();
+    assert!(older.remove("rail_fit_max_relative_error").is_some());
+    let read = StudySummary::from_json(&serde_json::to_string(older).unwrap()).unwrap();
     assert!(read.unstable.iter().all(|u| u.growth_rate_per_s.is_none()));
+    assert!(read.rail_fit_max_relative_error.is_none());
 }
 
 /// `squeal simulate --from-sweep` on a sweep directory holding `summary` fails with a

@@ -1,5 +1,7 @@
-//! The analysis of one case: crossings, the wheel mode behind each, and (rigid rail) the
-//! closed-loop poles.
+//! The analysis of one case: crossings, the wheel mode behind each, and the closed-loop pole
+//! each crossing leads to (Newton on λ(s) = 1, [`crate::pole_of_crossing`], on any track).
+//! The dense state-space eigensolve of the rigid-rail closed loop
+//! ([`crate::closed_loop_poles`]) is not on this path: it is the test of the Newton poles.
 //!
 //! **Mode behind a crossing.** At a crossing the eigenvector x of G is the pattern of
 //! tangential forces that the loop reproduces; with F_n = B x the full contact force f
@@ -9,7 +11,7 @@
 //! that squeals, also when the crossing lies above its natural frequency.
 
 use crate::case_model::CaseModel;
-use crate::closed_loop::{ClosedLoopPole, closed_loop_poles, constrained_poles};
+use crate::closed_loop::{ClosedLoopPole, constrained_poles};
 use crate::crossings::{Pole, ScanParams, scan};
 use crate::eig_small::eigenvector;
 use crate::error::Result;
@@ -24,10 +26,11 @@ pub struct AnalysisParams {
     pub scan: ScanParams,
     /// A contact loaded below this (N) drops out of the case.
     pub min_normal_force_n: f64,
-    /// Compute closed-loop poles when the rail is rigid.
+    /// List the closed-loop poles of the crossings per case ([`CaseAnalysis::closed_loop`])
+    /// when the rail is rigid.
     pub closed_loop: bool,
-    /// ...but only for wheels with at most this many modes (the state space has twice as
-    /// many states and a dense eigensolve).
+    /// ...but only for wheels with at most this many modes (a limit from when they came from
+    /// a dense state-space eigensolve; kept so that the output is the same).
     pub closed_loop_max_modes: usize,
 }
 
@@ -66,7 +69,8 @@ pub struct UnstableFrequency {
     /// The dominant wheel mode, when the eigenvector could be formed.
     pub mode: Option<ModeParticipation>,
     /// The closed-loop pole the crossing leads to ([`crate::pole_of_crossing`]), on any
-    /// track (an elastic rail through its rational fit).
+    /// track (an elastic rail through its rational fit); `None` if the Newton iteration did
+    /// not converge (none of the 900 crossings of the 18 m curve's two scenarios).
     pub pole: Option<ClosedLoopPole>,
 }
 
@@ -79,7 +83,9 @@ pub struct CaseAnalysis {
     pub evaluations: usize,
     /// The frequency scan hit its evaluation limit.
     pub truncated: bool,
-    /// Closed-loop poles (rigid rail, if asked for).
+    /// The distinct closed-loop poles of the crossings (rigid rail, if asked for): those
+    /// with a positive growth rate are, by the generalised Nyquist criterion, the unstable
+    /// poles whose crossings lie in the band.
     pub closed_loop: Option<Vec<ClosedLoopPole>>,
 }
 
@@ -98,27 +104,22 @@ pub fn analyse(
             .map(|m| (m.g, 3 * m.contacts))
     };
     let outcome = scan(g, f_min_hz, f_max_hz, &poles, &params.scan);
-    let unstable = outcome
+    let unstable: Vec<UnstableFrequency> = outcome
         .crossings
         .iter()
-        .map(|c| {
-            Ok(UnstableFrequency {
-                frequency_hz: c.frequency_hz,
-                re_lambda: c.re_lambda,
-                sense: c.sense,
-                mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
-                pole: Some(pole_of_crossing(case, c.frequency_hz, c.re_lambda)?),
-            })
+        .map(|c| UnstableFrequency {
+            frequency_hz: c.frequency_hz,
+            re_lambda: c.re_lambda,
+            sense: c.sense,
+            mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
+            // The crossing is the criterion; a pole Newton cannot reach leaves it standing.
+            pole: pole_of_crossing(case, c.frequency_hz, c.re_lambda).ok(),
         })
-        .collect::<Result<_>>()?;
-    let closed_loop = if params.closed_loop
+        .collect();
+    let closed_loop = (params.closed_loop
         && case.rigid_rail()
-        && case.wheel().modes().len() <= params.closed_loop_max_modes
-    {
-        Some(closed_loop_poles(case)?)
-    } else {
-        None
-    };
+        && case.wheel().modes().len() <= params.closed_loop_max_modes)
+        .then(|| distinct_poles(&unstable));
     Ok(CaseAnalysis {
         unstable,
         evaluations: outcome.evaluations,
@@ -126,6 +127,25 @@ pub fn analyse(
         closed_loop,
     })
 }
+
+/// The poles of the crossings, once each: the two crossings of one locus loop (senses +1
+/// and −1) lead to the same pole, found twice to the Newton tolerance.
+fn distinct_poles(unstable: &[UnstableFrequency]) -> Vec<ClosedLoopPole> {
+    let mut poles: Vec<ClosedLoopPole> = Vec::new();
+    for p in unstable.iter().filter_map(|u| u.pole) {
+        let s = |q: &ClosedLoopPole| C::new(q.growth_rate_per_s, 2.0 * PI * q.frequency_hz);
+        if !poles
+            .iter()
+            .any(|q| (s(q) - s(&p)).norm() <= SAME_POLE * s(&p).norm())
+        {
+            poles.push(p);
+        }
+    }
+    poles
+}
+
+/// Poles closer than this relative to |s| are one (the Newton tolerance is 1e-12).
+const SAME_POLE: f64 = 1e-9;
 
 /// Relative peak mobility below which a wheel mode gets no grid seeds of its own (it stays
 /// in every mobility sum): 60 dB under the strongest mode at the contacts.

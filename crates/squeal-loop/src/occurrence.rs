@@ -38,7 +38,7 @@ pub struct ModeOccurrence {
     /// Lowest, median and highest frequency of its crossings, Hz.
     pub squeal_hz_range: [f64; 3],
     /// Lowest, median and highest growth rate of the closed-loop poles of its crossings,
-    /// 1/s (`None` when none of its crossings has a pole: a continuous track).
+    /// 1/s (`None` when none of its crossings has a pole).
     pub growth_rate_per_s_range: Option<[f64; 3]>,
 }
 

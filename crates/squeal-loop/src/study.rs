@@ -49,7 +49,14 @@ impl<'s> Study<'s> {
             let f = scenario.file.frequency_hz;
             let (table, fit) = rayon::join(
                 // A margin so that bisection at the ends stays inside the table.
-                || RailMobilityTable::new(&track, 0.95 * f.min, 1.05 * f.max, &TableParams::default()),
+                || {
+                    RailMobilityTable::new(
+                        &track,
+                        0.95 * f.min,
+                        1.05 * f.max,
+                        &TableParams::default(),
+                    )
+                },
                 // The band and settings of the time domain's rail (`squeal-time`), so that a
                 // closed-loop pole is the pole of the system `squeal simulate --linear`
                 // integrates.

@@ -14,6 +14,7 @@ use crate::study::CaseRecord;
 use indexmap::IndexMap;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use track_mobility::RailFitReport;
 use wheel_modal::{Family, Member};
 
 /// `summary.json` of `squeal sweep`.
@@ -44,6 +45,12 @@ pub struct StudySummary {
     pub failed: Vec<FailedCase>,
     /// Analysis settings and effort.
     pub analysis: AnalysisSettings,
+    /// Largest error of the rail's rational fit over its band (`[0.5 f_min, 1.25 f_max]`),
+    /// relative to the diagonal mobilities (`track_mobility::RailFitReport`), dimensionless:
+    /// the rail of the closed-loop poles on an elastic track (null: a rigid track).
+    // Added after the first release: a summary.json written before it reads as null.
+    #[serde(default)]
+    pub rail_fit_max_relative_error: Option<f64>,
     /// Wall-clock time of the Monte Carlo, s.
     pub elapsed_s: f64,
     /// Closed-loop poles with a positive growth rate (present when some case computed
@@ -76,8 +83,8 @@ pub struct UnstableEntry {
     #[serde(deserialize_with = "nullable")]
     pub mode_share: Option<f64>,
     /// Growth rate Re s of the closed-loop pole the crossing leads to, 1/s (positive: the
-    /// tone grows as e^{σt}; null when the case has no complex-frequency model: a
-    /// continuous track).
+    /// tone grows as e^{σt}; an elastic rail through its rational fit; null when the
+    /// Newton iteration did not converge, or in a summary written before the field).
     // Added after the first release: a summary.json written before it reads as null.
     #[serde(default)]
     pub growth_rate_per_s: Option<f64>,
@@ -110,7 +117,7 @@ pub struct ModeOccurrenceEntry {
     /// Lowest, median and highest frequency of its crossings, Hz.
     pub squeal_hz_range: [f64; 3],
     /// Lowest, median and highest growth rate of the closed-loop poles of its crossings,
-    /// 1/s (null when none has a pole: a continuous track).
+    /// 1/s (null when none has a pole).
     // Added after the first release: a summary.json written before it reads as null.
     #[serde(default)]
     pub growth_rate_per_s_range: Option<[f64; 3]>,
@@ -167,12 +174,14 @@ impl StudySummary {
     /// The `schema` of the format.
     pub const SCHEMA: &'static str = "squeal-sweep-summary/1";
 
-    /// The summary of the case `records` of `scenario`'s Monte Carlo, with occurrence near
-    /// `tones_hz` (within `tone_tolerance` relative; none if empty) and the study's
-    /// wall-clock time `elapsed_s`.
+    /// The summary of the case `records` of `scenario`'s Monte Carlo (with the rail's
+    /// rational fit `rail_fit`, none for a rigid track), with occurrence near `tones_hz`
+    /// (within `tone_tolerance` relative; none if empty) and the study's wall-clock time
+    /// `elapsed_s`.
     pub fn new(
         provenance: Provenance,
         scenario: &Scenario,
+        rail_fit: Option<&RailFitReport>,
         records: &[CaseRecord],
         tones_hz: &[f64],
         tone_tolerance: f64,
@@ -268,6 +277,7 @@ impl StudySummary {
                 evaluations: analysed().map(|(_, a)| a.evaluations).sum(),
                 cases_truncated: analysed().filter(|(_, a)| a.truncated).count(),
             },
+            rail_fit_max_relative_error: rail_fit.map(|r| r.max_relative_error),
             elapsed_s,
             closed_loop_unstable_poles,
             tones: (!tones_hz.is_empty()).then(|| ToneSummary {

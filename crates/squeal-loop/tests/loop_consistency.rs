@@ -12,11 +12,15 @@ use rand::{RngExt, SeedableRng};
 use serde_json::json;
 use squeal_loop::{CaseAnalysis, Study, analyse};
 
-fn run(s: &squeal_loop::scenario::Scenario) -> CaseAnalysis {
+/// The analysis of the nominal case and, independently, the poles of its state-space closed
+/// loop (rigid rail).
+fn run(s: &squeal_loop::scenario::Scenario) -> (CaseAnalysis, Vec<squeal_loop::ClosedLoopPole>) {
     let (input, _) = s.nominal().unwrap();
     let study = Study::new(s).unwrap();
     let f = s.file.frequency_hz;
-    analyse(&study.model(&input).unwrap(), f.min, f.max, &s.analysis).unwrap()
+    let model = study.model(&input).unwrap();
+    let poles = squeal_loop::closed_loop_poles(&model).unwrap();
+    (analyse(&model, f.min, f.max, &s.analysis).unwrap(), poles)
 }
 
 fn wheel() -> Vec<serde_json::Value> {
@@ -30,7 +34,7 @@ fn wheel() -> Vec<serde_json::Value> {
 #[test]
 fn vanishing_second_contact_gives_the_one_contact_result() {
     let tread = tread(21.0);
-    let one = run(&load(&scenario(
+    let (one, _) = run(&load(&scenario(
         wheel(),
         vec![tread.clone()],
         [100.0, 5000.0],
@@ -41,7 +45,7 @@ fn vanishing_second_contact_gives_the_one_contact_result() {
         "the test needs a squealing tread contact"
     );
     // A dropped contact gives exactly the one-contact analysis.
-    let dropped = run(&load(&scenario(
+    let (dropped, _) = run(&load(&scenario(
         wheel(),
         vec![tread.clone(), flange_back(0.0)],
         [100.0, 5000.0],
@@ -54,7 +58,7 @@ fn vanishing_second_contact_gives_the_one_contact_result() {
     // bounds the limit's distance to a few per cent of the last step's (about 0.02 Hz).
     let mut distances = Vec::new();
     for n_kn in [1e-6, 1e-9, 1e-12] {
-        let two = run(&load(&scenario(
+        let (two, _) = run(&load(&scenario(
             wheel(),
             vec![tread.clone(), flange_back(n_kn)],
             [100.0, 5000.0],
@@ -194,8 +198,7 @@ fn open_loop_crossings_match_closed_loop_poles() {
     let mut near_neutral = 0;
     for (trial, t) in trials(150).iter().enumerate() {
         let s = t.scenario(1.0);
-        let a = run(&s);
-        let poles = a.closed_loop.clone().unwrap();
+        let (a, poles) = run(&s);
         let unstable: Vec<_> = poles.iter().filter(|p| p.growth_rate_per_s > 0.0).collect();
         // Generalised Nyquist: the senses add up to the number of unstable poles.
         let net: i32 = a.unstable.iter().map(|u| i32::from(u.sense)).sum();
@@ -232,7 +235,7 @@ fn open_loop_crossings_match_closed_loop_poles() {
             }
         }
         let Some(p) = pole else { continue };
-        let a = run(&t.scenario(10f64.powf(lo)));
+        let (a, _) = run(&t.scenario(10f64.powf(lo)));
         near_neutral += 1;
         let near = a
             .unstable
@@ -258,8 +261,7 @@ fn open_loop_crossings_match_closed_loop_poles() {
 fn newton_poles_of_the_crossings_are_state_space_poles() {
     let mut matched = 0;
     for (trial, t) in trials(60).iter().enumerate() {
-        let a = run(&t.scenario(1.0));
-        let poles = a.closed_loop.clone().unwrap();
+        let (a, poles) = run(&t.scenario(1.0));
         for u in &a.unstable {
             let p = u.pole.expect("a rigid rail gives every crossing its pole");
             let s = num_complex::Complex64::new(p.growth_rate_per_s, p.frequency_hz);

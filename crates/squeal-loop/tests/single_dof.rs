@@ -47,7 +47,9 @@ fn squeals_at_the_natural_frequency_exactly_above_the_threshold() {
             ));
             let (input, _) = s.nominal().unwrap();
             let study = Study::new(&s).unwrap();
-            let a = analyse(&study.model(&input).unwrap(), 100.0, 5000.0, &s.analysis).unwrap();
+            let model = study.model(&input).unwrap();
+            let a = analyse(&model, 100.0, 5000.0, &s.analysis).unwrap();
+            let poles = squeal_loop::closed_loop_poles(&model).unwrap();
             if ratio > 1.0 {
                 assert_eq!(a.unstable.len(), 1, "f_n {f_n}: {:?}", a.unstable);
                 let u = a.unstable[0];
@@ -65,7 +67,6 @@ fn squeals_at_the_natural_frequency_exactly_above_the_threshold() {
                 assert_eq!(u.mode.unwrap().index, 0);
                 // The closed loop agrees: one unstable pole at ω_n with growth rate
                 // σ = ζ ω_n (ratio − 1) (the contact's negative damping K φ² minus 2ζω_n, halved).
-                let poles = a.closed_loop.unwrap();
                 let unstable: Vec<_> = poles.iter().filter(|p| p.growth_rate_per_s > 0.0).collect();
                 assert_eq!(unstable.len(), 1);
                 let sigma = zeta * w_n * (ratio - 1.0);
@@ -80,12 +81,7 @@ fn squeals_at_the_natural_frequency_exactly_above_the_threshold() {
                     "f_n {f_n} at 0.9 x threshold: {:?}",
                     a.unstable
                 );
-                assert!(
-                    a.closed_loop
-                        .unwrap()
-                        .iter()
-                        .all(|p| p.growth_rate_per_s < 0.0)
-                );
+                assert!(poles.iter().all(|p| p.growth_rate_per_s < 0.0));
             }
         }
     }

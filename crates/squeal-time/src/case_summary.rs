@@ -6,7 +6,6 @@
 use crate::contact::ContactModel;
 use crate::crossing_growth::CrossingGrowth;
 use crate::linear_growth::LinearTone;
-use track_mobility::RailFitReport;
 use crate::report::CaseReport;
 use crate::spectrum::ToneState;
 use crate::time_domain::{SimulationParams, TimeDomain};
@@ -15,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use squeal_loop::Provenance;
 use squeal_loop::nullable;
 use squeal_loop::scenario::Drawn;
+use track_mobility::RailFitReport;
 
 /// Which case of a scenario: one of its Monte Carlo, or the nominal one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]

@@ -8,12 +8,12 @@ use crate::energy::EnergyBalance;
 use crate::error::Result;
 use crate::linear_growth::LinearTone;
 use crate::radiation::{ModeSound, RadiationParams};
-use track_mobility::RailFitReport;
 use crate::simulation::{Simulation, SolverStats, SteadyContact};
 use crate::spectrum::Tone;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use squeal_loop::UnstableFrequency;
+use track_mobility::RailFitReport;
 
 /// Knobs of a case report.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,10 +2,10 @@
 //! 0, the power and energy terms, and the modal velocities of the analysis window; CSV
 //! writers for them.
 
-use track_mobility::RailFitReport;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::io::Write;
+use track_mobility::RailFitReport;
 use wheel_modal::Mode;
 
 /// One contact at one instant.

@@ -24,11 +24,11 @@
 use crate::contact::ContactModel;
 use crate::error::{Result, TimeError, check_range, invalid};
 use crate::rail_model::RailStepper;
-use track_mobility::{RailFit, RailFitParams};
 use crate::simulation::Simulation;
 use crate::stepper::{Recorder, Stepper};
 use squeal_loop::CaseModel;
 use squeal_loop::scenario::Scenario;
+use track_mobility::{RailFit, RailFitParams};
 
 /// Tuning knobs of a simulation.
 #[derive(Debug, Clone, PartialEq)]

@@ -202,3 +202,48 @@ fn linear_phase_fit_finds_the_growing_closed_loop_poles() {
         }
     }
 }
+
+#[test]
+fn crossing_poles_on_the_continuous_track_match_the_linear_time_history() {
+    // The production path (`squeal_loop::analyse`: Newton on λ(s) = 1 with the rail's
+    // rational fit, the poles `squeal sweep` reports) against the linearised time domain
+    // (`squeal simulate --linear`) on the same case: the built-in 18 m curve (inner wheel,
+    // all 473 FE modes, tread and flange-back contacts, continuous track), case 234, the one
+    // of the 450 whose most unstable pole leads the next crossing's the most (about 210
+    // against 22 1/s, at 3.8 kHz). The growth rate and frequency are measured here from the
+    // peaks of the tread's lateral wheel velocity over 0.04–0.1 s, where the leading pole is
+    // ahead of the next crossing's by e^4 (asserted) and of every decaying mode's start by
+    // e^8. The start is 1e-9 m/s per mode, so that the growth by e^21 stays within the
+    // contact solve's absolute tolerance (1e-6 of N₀; the law is linear, the amplitude
+    // arbitrary). h = 5 µs: the scheme's frequency error (ωh)²/24 ≈ 6e-4 at 3.8 kHz.
+    // Tolerances (the brief's): 0.5 % in frequency, 2 % in growth rate.
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/curve18m/inner.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let s = squeal_loop::scenario::Scenario::from_json(&text, path.parent().unwrap()).unwrap();
+    let (input, _) = s.case(234).unwrap();
+    let study = Study::new(&s).unwrap();
+    let model = study.model(&input).unwrap();
+    let f = s.file.frequency_hz;
+    let a = squeal_loop::analyse(&model, f.min, f.max, &s.analysis).unwrap();
+    let mut poles: Vec<_> = a.unstable.iter().map(|u| u.pole.unwrap()).collect();
+    poles.sort_by(|a, b| b.growth_rate_per_s.total_cmp(&a.growth_rate_per_s));
+    let (t0, t1) = (0.04, 0.1);
+    let p = poles[0];
+    assert!(
+        (p.growth_rate_per_s - poles[1].growth_rate_per_s) * (t1 - t0) > 4.0
+            && p.growth_rate_per_s * t0 > 8.0,
+        "{poles:?}"
+    );
+    let params = SimulationParams {
+        time_step_s: Some(5e-6),
+        perturbation_m_s: 1e-9,
+        ..linear(t1)
+    };
+    let td = TimeDomain::new(&s, params).unwrap();
+    let sim = td.simulate(&model, &mut |_, _| {}).unwrap();
+    let (t, x) = series(&sim, |s| s.contacts[0].wheel_velocity[1]);
+    let (sigma, freq) = growth_and_frequency(&t, &x, t0, t1);
+    assert_close("growth rate", sigma, p.growth_rate_per_s, 0.02);
+    assert_close("frequency", freq, p.frequency_hz, 0.005);
+}

@@ -46,7 +46,11 @@ type Result<T> = std::result::Result<T, TrackError>;
 /// `value` finite in `(lo, hi]` (`[lo, hi]` when `inclusive_lo`), else an error naming
 /// `field` and the range.
 fn check_range(field: &str, value: f64, lo: f64, inclusive_lo: bool, hi: f64) -> Result<f64> {
-    let above = if inclusive_lo { value >= lo } else { value > lo };
+    let above = if inclusive_lo {
+        value >= lo
+    } else {
+        value > lo
+    };
     if value.is_finite() && above && value <= hi {
         Ok(value)
     } else {
@@ -188,7 +192,13 @@ impl RailFit {
         check_range("rail.low_factor", params.low_factor, 0.0, false, 1.0)?;
         check_range("rail.high_factor", params.high_factor, 1.0, true, 10.0)?;
         check_range("rail.samples", params.samples as f64, 40.0, true, 1e5)?;
-        check_range("rail.iterations", params.iterations as f64, 1.0, true, 100.0)?;
+        check_range(
+            "rail.iterations",
+            params.iterations as f64,
+            1.0,
+            true,
+            100.0,
+        )?;
         let lo = check_range("frequency_hz.min", f_min_hz, 0.0, false, 1e5)? * params.low_factor;
         let hi =
             check_range("frequency_hz.max", f_max_hz, f_min_hz, false, 1e5)? * params.high_factor;
@@ -432,8 +442,7 @@ mod tests {
     use super::*;
 
     fn tram_track() -> RailFit {
-        let cfg: crate::TrackConfig =
-            serde_json::from_str(r#"{ "model": "continuous" }"#).unwrap();
+        let cfg: crate::TrackConfig = serde_json::from_str(r#"{ "model": "continuous" }"#).unwrap();
         RailFit::for_track(
             &cfg.build().unwrap(),
             100.0,
@@ -446,8 +455,7 @@ mod tests {
 
     #[test]
     fn fit_matches_the_track_model_in_band_and_is_passive() {
-        let cfg: crate::TrackConfig =
-            serde_json::from_str(r#"{ "model": "continuous" }"#).unwrap();
+        let cfg: crate::TrackConfig = serde_json::from_str(r#"{ "model": "continuous" }"#).unwrap();
         let track = cfg.build().unwrap();
         let model = tram_track();
         let report = model.report();

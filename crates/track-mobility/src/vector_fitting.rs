@@ -123,7 +123,12 @@ fn starting_poles(omega_lo: f64, omega_hi: f64, pairs: usize) -> Vec<FitPole> {
 /// One pole relocation of relaxed vector fitting (Gustavsen, IEEE Trans. Power Delivery
 /// 21(3), 2006, 1587–1592): `σ(s) = d₀ + Σ d_p φ̃_p(s)` with the normalisation
 /// `Re Σ_k σ(s_k) = K` as one extra row, so that d₀ is free.
-fn relocate(s: &[C], data: &[Vec<C>], weights: &[Vec<f64>], poles: &[FitPole]) -> Result<Vec<FitPole>> {
+fn relocate(
+    s: &[C],
+    data: &[Vec<C>],
+    weights: &[Vec<f64>],
+    poles: &[FitPole],
+) -> Result<Vec<FitPole>> {
     let k = s.len();
     let np: usize = poles.iter().map(FitPole::dims).sum();
     let num: Vec<Vec<C>> = s.iter().map(|&v| basis(poles, v, true)).collect();

@@ -46,6 +46,7 @@ pub fn run(args: &Args) -> Result<()> {
     let summary = StudySummary::new(
         source.provenance(StudySummary::SCHEMA),
         scenario,
+        study.rail_fit().map(|f| f.report()),
         &records,
         &args.tones,
         args.tone_tolerance,

@@ -2,10 +2,10 @@
 
 use super::{INITIAL_WINDOW_S, Stepper};
 use crate::dense::{ND, dot};
-use track_mobility::RailFitReport;
 use crate::simulation::{ModalWindow, Sample, Simulation};
 use crate::time_domain::SimulationParams;
 use squeal_loop::CaseModel;
+use track_mobility::RailFitReport;
 
 /// What a simulation keeps of its steps: samples every `record_every` steps, the modal
 /// velocities of the analysis window at the end and of the initial window at the start.
