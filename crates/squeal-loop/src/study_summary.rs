@@ -53,8 +53,9 @@ pub struct StudySummary {
     pub rail_fit_max_relative_error: Option<f64>,
     /// Wall-clock time of the Monte Carlo, s.
     pub elapsed_s: f64,
-    /// Closed-loop poles with a positive growth rate (present when some case computed
-    /// closed-loop poles: rigid rail and a small enough wheel).
+    /// Closed-loop poles with a positive growth rate: the distinct Newton poles of the
+    /// crossings (present when some case listed them: rigid rail, `analysis.closed_loop`
+    /// and a wheel of at most `analysis.closed_loop_max_modes` modes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closed_loop_unstable_poles: Option<Vec<UnstablePole>>,
     /// Occurrence near given tones (present with `--tones`).

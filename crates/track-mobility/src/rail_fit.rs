@@ -36,6 +36,7 @@ use crate::mobility::{MobilityParams, rail_mobility};
 use crate::track::Track;
 use crate::vector_fitting::{FitPole, RationalFit, enforce_passivity, fit};
 use num_complex::Complex64 as C;
+use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use squeal_frames::POINT_DOF_NAMES;
@@ -184,7 +185,7 @@ impl RailFit {
 
     /// The model of any symmetric, passive 6×6 mobility `y(ω)` (ω in rad/s).
     pub fn fit(
-        y: impl Fn(f64) -> Result<Mat6C>,
+        y: impl Fn(f64) -> Result<Mat6C> + Sync,
         f_min_hz: f64,
         f_max_hz: f64,
         params: &RailFitParams,
@@ -206,8 +207,9 @@ impl RailFit {
         let freqs: Vec<f64> = (0..n)
             .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
             .collect();
+        // The samples are independent: evaluated in parallel, collected in order.
         let data: Vec<Mat6C> = freqs
-            .iter()
+            .par_iter()
             .map(|f| {
                 let v = y(2.0 * PI * f)?;
                 if v.iter().flatten().any(|x| !x.is_finite()) {
