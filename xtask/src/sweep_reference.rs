@@ -115,6 +115,7 @@ fn run(root: &Path, name: &str) -> Result<Reference> {
     let summary = StudySummary::new(
         provenance,
         &s,
+        study.rail_fit().map(|f| f.report()),
         &records,
         &[],
         0.0,
