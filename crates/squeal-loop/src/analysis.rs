@@ -70,7 +70,7 @@ pub struct UnstableFrequency {
     pub mode: Option<ModeParticipation>,
     /// The closed-loop pole the crossing leads to ([`crate::pole_of_crossing`]), on any
     /// track (an elastic rail through its rational fit); `None` if the Newton iteration did
-    /// not converge (none of the 900 crossings of the 18 m curve's two scenarios).
+    /// not converge (none of the 1422 crossings of the 18 m curve's two scenarios).
     pub pole: Option<ClosedLoopPole>,
 }
 

@@ -5,13 +5,15 @@
 //! A closed-loop pole is a complex frequency s at which the loop `F_t = G(s) F_t` has a
 //! non-zero solution: an eigenvalue λ(s) of G(s) equals one (det(I − G(s)) = 0). G(s) is the
 //! same assembly as on the frequency axis ([`crate::open_loop`]) with every mobility in its
-//! Laplace form (wheel `s ψψᵀ/(s² + 2ζω_m s + ω_m²)`, Hertz spring `s/k_H`); at s = iω it is
-//! G(ω). Starting at s₀ = iω_c, the crossing, where the branch λ is real (its value the
-//! crossing's Re λ), Newton's method on `λ(s) − 1` follows that branch: at each iterate the
-//! eigenvalue of G(s) nearest the previous one, the derivative λ'(s) by a central difference
-//! along the real direction (λ is analytic in s away from the poles of G, so one direction
-//! gives the complex derivative), each step limited to [`MAX_STEP`] |s| (a far first guess
-//! with λ ≫ 1 cannot jump to another pole) and halved (at most [`MAX_HALVINGS`] times)
+//! Laplace form (wheel `s ψψᵀ/(s² + 2ζω_m s + ω_m²)`, Hertz spring `s/k_H`, an elastic rail
+//! through its rational fit `track_mobility::RailFit`); at s = iω it is G(ω) (with an elastic
+//! rail, up to the fit's error in band). Starting at s₀ = iω_c, the crossing, where the
+//! branch λ is real (its value the crossing's Re λ), Newton's method on `λ(s) − 1` follows
+//! that branch: at each iterate the eigenvalue of G(s) nearest the previous one, the
+//! derivative λ'(s) by a central difference along the real direction (λ is analytic in s
+//! away from the poles of G, so one direction gives the complex derivative), each step
+//! limited to [`MAX_STEP`] |s| (a far first guess with λ ≫ 1 cannot jump to another pole)
+//! and halved (at most [`MAX_HALVINGS`] times)
 //! until |λ − 1| falls, at most [`MAX_ITERATIONS`] iterations. The backtracking matters on
 //! a lightly damped wheel: λ has a pole at each wheel mode's own pole, a few ζω to the left
 //! of the crossing, and a full Newton step from a strongly unstable crossing (Re λ ≈ 1.6)
@@ -22,7 +24,9 @@
 //! lies within a few σ of the pole's frequency (docs/squeal-loop.md). Its real part is the
 //! growth rate σ (1/s, positive: the vibration grows as e^{σt}), Im s/2π the frequency of the
 //! growing tone. On a rigid rail it is one of the poles of the state-space closed loop
-//! ([`crate::closed_loop_poles`]), which is how it is tested.
+//! ([`crate::closed_loop_poles`]), which is how it is tested; on the continuous track it is
+//! tested against the growth of the linearised time domain (`squeal-time`'s
+//! `linear_consistency` tests).
 
 use crate::case_model::CaseModel;
 use crate::closed_loop::ClosedLoopPole;
