@@ -47,6 +47,12 @@ pub struct CaseInput {
     pub contacts: Vec<ContactInput>,
     /// How the wheel's mode shapes reach the contacts (`wheel.contact_shapes`).
     pub wheel_shapes: ContactShapes,
+    /// The wheel with this case's drawn damping factors (`wheel.damping_multipliers` given
+    /// as distributions); `None`: the scenario's wheel.
+    pub wheel: Option<WheelModel>,
+    /// The rail table of this case's drawn track (`track` keys given as distributions);
+    /// `None`: the study's shared table.
+    pub rail: Option<RailMobilityTable>,
 }
 
 /// Y = Y^W + Y^R + Y^C from the parts of [`CaseModel::mobility_parts`].

@@ -3,14 +3,15 @@
 //! Case i draws its inputs from its own random stream seeded from (seed, i) and is analysed
 //! independently, so results do not depend on the thread count, the order of evaluation, or
 //! how many other cases run. Cases run in parallel with rayon; the rail mobility is
-//! tabulated once and shared.
+//! tabulated once and shared, unless a track key is a distribution: each case then tabulates
+//! its own track, to the coarser [`DRAWN_TRACK_TABLE`] tolerance.
 
 use crate::analysis::{CaseAnalysis, analyse};
 use crate::case_model::{CaseInput, CaseModel};
 use crate::error::{Result, invalid};
-use crate::scenario::{Drawn, Range, Scenario};
+use crate::scenario::{Drawn, FrequencyRange, Range, Scenario};
 use rayon::prelude::*;
-use track_mobility::{RailMobilityTable, TableParams};
+use track_mobility::{RailMobilityTable, TableParams, TrackConfig};
 
 /// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
 /// its stack (and the OS refuses a few thousand).
@@ -29,6 +30,34 @@ pub struct CaseRecord {
     pub outcome: std::result::Result<CaseAnalysis, String>,
 }
 
+/// The table of a drawn track, built once per case: the shared table's settings
+/// ([`TableParams::default`]) but refined until every interval's midpoint is predicted within
+/// 1e-3 of the row and column scale (instead of 3e-5). Measured on the default track over
+/// 95-5250 Hz at 2000 frequencies: 171 nodes instead of 405, built in about 70 ms instead
+/// of 175 ms on one core, largest error 7.4e-4 of the row and column scale (instead of
+/// 2.7e-5); the bound is tested in `tests/drawn_inputs.rs`.
+pub fn drawn_track_table() -> TableParams {
+    TableParams {
+        build_tolerance: 1e-3,
+        ..TableParams::default()
+    }
+}
+
+/// The rail table of `track` over the analysis band `f` (none for a rigid track), with a
+/// margin so that bisection at the ends stays inside the table.
+pub(crate) fn rail_table(
+    track: &TrackConfig,
+    f: FrequencyRange,
+    params: &TableParams,
+) -> Result<Option<RailMobilityTable>> {
+    let track = track.build()?;
+    if matches!(track, track_mobility::Track::Rigid) {
+        return Ok(None);
+    }
+    let table = RailMobilityTable::new(&track, 0.95 * f.min, 1.05 * f.max, params)?;
+    Ok(Some(table))
+}
+
 /// A scenario ready for its Monte Carlo.
 pub struct Study<'s> {
     scenario: &'s Scenario,
@@ -36,36 +65,31 @@ pub struct Study<'s> {
 }
 
 impl<'s> Study<'s> {
-    /// Builds the shared rail table (none for a rigid track).
+    /// Builds the shared rail table (none for a rigid track; of the nominal track when a
+    /// track key is drawn).
     pub fn new(scenario: &'s Scenario) -> Result<Self> {
-        let track = scenario.track.build()?;
-        let rail = if matches!(track, track_mobility::Track::Rigid) {
-            None
-        } else {
-            let f = scenario.file.frequency_hz;
-            // A margin so that bisection at the ends stays inside the table.
-            let table = RailMobilityTable::new(
-                &track,
-                0.95 * f.min,
-                1.05 * f.max,
-                &TableParams::default(),
-            )?;
-            Some(table)
-        };
+        let f = scenario.file.frequency_hz;
+        let rail = rail_table(&scenario.track, f, &TableParams::default())?;
         Ok(Self { scenario, rail })
     }
 
-    /// The shared rail table, if the track is not rigid.
+    /// The shared rail table, if the track is not rigid (of the nominal track when a track
+    /// key is drawn).
     pub fn rail(&self) -> Option<&RailMobilityTable> {
         self.rail.as_ref()
     }
 
-    /// The model of a resolved case.
+    /// The model of a resolved case: with the case's own wheel and rail table when it drew
+    /// them, else the scenario's.
     pub fn model<'a>(&'a self, input: &'a CaseInput) -> Result<CaseModel<'a>> {
+        let rail = match &input.rail {
+            Some(own) => Some(own),
+            None => self.rail.as_ref(),
+        };
         CaseModel::new(
             input,
-            &self.scenario.wheel,
-            self.rail.as_ref(),
+            input.wheel.as_ref().unwrap_or(&self.scenario.wheel),
+            rail,
             self.scenario.analysis.min_normal_force_n,
         )
     }

@@ -37,13 +37,14 @@ use crate::track::{RailMaterial, SupportedRail, Track};
 /// The `track` object of a scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(tag = "model", rename_all = "lowercase")]
-pub enum TrackConfig {
+#[schemars(rename = "TrackConfig")]
+pub enum TrackConfig<T = f64> {
     /// `Y^R = 0`.
     Rigid,
     /// Rail on a continuous pad - sleeper - ballast double layer.
-    Continuous(ContinuousConfig),
+    Continuous(ContinuousConfig<T>),
     /// Rail in a continuous elastic layer on a rigid slab.
-    Embedded(EmbeddedConfig),
+    Embedded(EmbeddedConfig<T>),
 }
 
 impl Default for TrackConfig {
@@ -54,129 +55,252 @@ impl Default for TrackConfig {
 }
 
 /// Rail keys: a named section, optionally overridden number by number.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct RailConfig {
+#[schemars(rename = "RailConfig")]
+pub struct RailConfig<T = f64> {
     /// Built-in section name: `60E1`, `UIC60`, `60R2` (Ri60N), `59R2` (Ri59N).
     pub section: Option<String>,
     /// Young's modulus of the rail steel, Pa.
-    pub young_pa: Option<f64>,
+    pub young_pa: Option<T>,
     /// Poisson's ratio of the rail steel (gives the shear modulus G = E / (2 (1 + ν))).
-    pub poisson: Option<f64>,
+    pub poisson: Option<T>,
     /// Density of the rail steel, kg/m^3.
-    pub density_kg_m3: Option<f64>,
+    pub density_kg_m3: Option<T>,
     /// Loss factor of the rail, applied to both E and G (E (1 + iη)).
-    pub loss_factor: Option<f64>,
+    pub loss_factor: Option<T>,
     /// Cross-section area, m^2 (mass per metre = density × area).
-    pub area_m2: Option<f64>,
+    pub area_m2: Option<T>,
     /// Second moment of area for vertical bending, m^4.
-    pub i_vertical_m4: Option<f64>,
+    pub i_vertical_m4: Option<T>,
     /// Second moment of area for lateral bending, m^4.
-    pub i_lateral_m4: Option<f64>,
+    pub i_lateral_m4: Option<T>,
     /// Timoshenko shear coefficient of vertical bending.
-    pub shear_coefficient_vertical: Option<f64>,
+    pub shear_coefficient_vertical: Option<T>,
     /// Timoshenko shear coefficient of lateral bending.
-    pub shear_coefficient_lateral: Option<f64>,
+    pub shear_coefficient_lateral: Option<T>,
     /// St Venant torsion constant, m^4.
-    pub torsion_constant_m4: Option<f64>,
+    pub torsion_constant_m4: Option<T>,
     /// Warping constant about the shear centre, m^6.
-    pub warping_constant_m6: Option<f64>,
+    pub warping_constant_m6: Option<T>,
     /// Polar moment of area about the centroid, m^4.
-    pub polar_moment_m4: Option<f64>,
+    pub polar_moment_m4: Option<T>,
     /// Depth of the shear centre below the top of the head, m.
-    pub shear_centre_below_head_m: Option<f64>,
+    pub shear_centre_below_head_m: Option<T>,
     /// Depth of the centroid below the top of the head, m.
-    pub centroid_below_head_m: Option<f64>,
+    pub centroid_below_head_m: Option<T>,
     /// Depth of the foot's underside (where the pad acts) below the top of the head: the
     /// rail height, m.
-    pub foot_below_head_m: Option<f64>,
+    pub foot_below_head_m: Option<T>,
 }
 
 /// Pad keys (per rail seat).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct PadConfig {
+#[schemars(rename = "PadConfig")]
+pub struct PadConfig<T = f64> {
     /// Vertical stiffness of one rail seat, N/m.
-    pub vertical_stiffness_n_per_m: Option<f64>,
+    pub vertical_stiffness_n_per_m: Option<T>,
     /// Lateral stiffness of one rail seat, N/m (acting at the foot).
-    pub lateral_stiffness_n_per_m: Option<f64>,
+    pub lateral_stiffness_n_per_m: Option<T>,
     /// Longitudinal (shear) stiffness of one rail seat, N/m.
-    pub longitudinal_stiffness_n_per_m: Option<f64>,
+    pub longitudinal_stiffness_n_per_m: Option<T>,
     /// Roll stiffness of one rail seat (rotation about the rail axis), N m/rad.
-    pub rotational_stiffness_nm_per_rad: Option<f64>,
+    pub rotational_stiffness_nm_per_rad: Option<T>,
     /// Loss factor of every pad stiffness.
-    pub loss_factor: Option<f64>,
+    pub loss_factor: Option<T>,
 }
 
 /// Sleeper keys (the half sleeper under one rail).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct SleeperConfig {
+#[schemars(rename = "SleeperConfig")]
+pub struct SleeperConfig<T = f64> {
     /// Mass of the half sleeper, kg.
-    pub mass_kg: Option<f64>,
+    pub mass_kg: Option<T>,
 }
 
 /// Ballast keys (per half sleeper).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct BallastConfig {
+#[schemars(rename = "BallastConfig")]
+pub struct BallastConfig<T = f64> {
     /// Vertical stiffness under one half sleeper, N/m.
-    pub vertical_stiffness_n_per_m: Option<f64>,
+    pub vertical_stiffness_n_per_m: Option<T>,
     /// Lateral stiffness under one half sleeper, N/m.
-    pub lateral_stiffness_n_per_m: Option<f64>,
+    pub lateral_stiffness_n_per_m: Option<T>,
     /// Longitudinal stiffness under one half sleeper, N/m.
-    pub longitudinal_stiffness_n_per_m: Option<f64>,
+    pub longitudinal_stiffness_n_per_m: Option<T>,
     /// Loss factor of every ballast stiffness.
-    pub loss_factor: Option<f64>,
+    pub loss_factor: Option<T>,
 }
 
 /// `"model": "continuous"`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct ContinuousConfig {
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, bound(deserialize = "T: Deserialize<'de>"))]
+#[schemars(rename = "ContinuousConfig")]
+pub struct ContinuousConfig<T = f64> {
     /// The rail: a named section, optionally overridden number by number.
     #[serde(default)]
-    pub rail: RailConfig,
+    pub rail: RailConfig<T>,
     /// Distance between sleepers, m (the support is smeared over it: stiffness and mass
     /// per support divided by the spacing).
-    pub sleeper_spacing_m: Option<f64>,
+    pub sleeper_spacing_m: Option<T>,
     /// The rail pad, per rail seat.
     #[serde(default)]
-    pub pad: PadConfig,
+    pub pad: PadConfig<T>,
     /// The half sleeper under one rail.
     #[serde(default)]
-    pub sleeper: SleeperConfig,
+    pub sleeper: SleeperConfig<T>,
     /// The ballast under one half sleeper.
     #[serde(default)]
-    pub ballast: BallastConfig,
+    pub ballast: BallastConfig<T>,
 }
 
 /// Embedded-layer keys, per metre of rail.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct LayerConfig {
+#[schemars(rename = "LayerConfig")]
+pub struct LayerConfig<T = f64> {
     /// Vertical stiffness per metre of rail, N/m^2.
-    pub vertical_stiffness_n_per_m2: Option<f64>,
+    pub vertical_stiffness_n_per_m2: Option<T>,
     /// Lateral stiffness per metre, N/m^2 (acting at the foot).
-    pub lateral_stiffness_n_per_m2: Option<f64>,
+    pub lateral_stiffness_n_per_m2: Option<T>,
     /// Longitudinal stiffness per metre, N/m^2.
-    pub longitudinal_stiffness_n_per_m2: Option<f64>,
+    pub longitudinal_stiffness_n_per_m2: Option<T>,
     /// Roll stiffness per metre, N m / (rad m).
-    pub rotational_stiffness_nm_per_rad_m: Option<f64>,
+    pub rotational_stiffness_nm_per_rad_m: Option<T>,
     /// Loss factor.
-    pub loss_factor: Option<f64>,
+    pub loss_factor: Option<T>,
 }
 
 /// `"model": "embedded"`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct EmbeddedConfig {
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, bound(deserialize = "T: Deserialize<'de>"))]
+#[schemars(rename = "EmbeddedConfig")]
+pub struct EmbeddedConfig<T = f64> {
     /// The rail: a named section, optionally overridden number by number.
     #[serde(default)]
-    pub rail: RailConfig,
+    pub rail: RailConfig<T>,
     /// The elastic layer the rail is embedded in, per metre of rail.
     #[serde(default)]
-    pub layer: LayerConfig,
+    pub layer: LayerConfig<T>,
+}
+
+/// Defines `Default` (every key absent) and `try_map` (every given number through a function
+/// of its key) for a config struct whose keys are numbers (`leaves`), other things kept as
+/// they are (`kept`), and nested configs (`nested`, keys prefixed with the nested name).
+macro_rules! leaf_config {
+    ($ty:ident { leaves: [$($leaf:ident),*], kept: [$($kept:ident),*], nested: [$($nest:ident),*] }) => {
+        impl<T> Default for $ty<T> {
+            fn default() -> Self {
+                Self { $($leaf: None,)* $($kept: Default::default(),)* $($nest: Default::default(),)* }
+            }
+        }
+        impl<T> $ty<T> {
+            /// The same keys with every given number `v` at key path `k` (`prefix` + key)
+            /// replaced by `f(k, v)`; the first error stops.
+            pub fn try_map<U, E>(
+                &self,
+                prefix: &str,
+                f: &mut impl FnMut(&str, &T) -> Result<U, E>,
+            ) -> Result<$ty<U>, E> {
+                Ok($ty {
+                    $($leaf: match &self.$leaf {
+                        Some(v) => Some(f(&format!("{prefix}{}", stringify!($leaf)), v)?),
+                        None => None,
+                    },)*
+                    $($kept: self.$kept.clone(),)*
+                    $($nest: self.$nest.try_map(&format!("{prefix}{}.", stringify!($nest)), f)?,)*
+                })
+            }
+        }
+    };
+}
+
+leaf_config!(RailConfig {
+    leaves: [
+        young_pa,
+        poisson,
+        density_kg_m3,
+        loss_factor,
+        area_m2,
+        i_vertical_m4,
+        i_lateral_m4,
+        shear_coefficient_vertical,
+        shear_coefficient_lateral,
+        torsion_constant_m4,
+        warping_constant_m6,
+        polar_moment_m4,
+        shear_centre_below_head_m,
+        centroid_below_head_m,
+        foot_below_head_m
+    ],
+    kept: [section],
+    nested: []
+});
+leaf_config!(PadConfig {
+    leaves: [
+        vertical_stiffness_n_per_m,
+        lateral_stiffness_n_per_m,
+        longitudinal_stiffness_n_per_m,
+        rotational_stiffness_nm_per_rad,
+        loss_factor
+    ],
+    kept: [],
+    nested: []
+});
+leaf_config!(SleeperConfig {
+    leaves: [mass_kg],
+    kept: [],
+    nested: []
+});
+leaf_config!(BallastConfig {
+    leaves: [
+        vertical_stiffness_n_per_m,
+        lateral_stiffness_n_per_m,
+        longitudinal_stiffness_n_per_m,
+        loss_factor
+    ],
+    kept: [],
+    nested: []
+});
+leaf_config!(ContinuousConfig {
+    leaves: [sleeper_spacing_m],
+    kept: [],
+    nested: [rail, pad, sleeper, ballast]
+});
+leaf_config!(LayerConfig {
+    leaves: [
+        vertical_stiffness_n_per_m2,
+        lateral_stiffness_n_per_m2,
+        longitudinal_stiffness_n_per_m2,
+        rotational_stiffness_nm_per_rad_m,
+        loss_factor
+    ],
+    kept: [],
+    nested: []
+});
+leaf_config!(EmbeddedConfig {
+    leaves: [],
+    kept: [],
+    nested: [rail, layer]
+});
+
+impl<T> TrackConfig<T> {
+    /// The same track with every given number `v` at key path `k` (e.g. `pad.loss_factor`)
+    /// replaced by `f(k, v)`, in the order of the keys above: how a scenario whose keys may
+    /// be distributions becomes the numbers of one case. The first error stops.
+    pub fn try_map<U, E>(
+        &self,
+        f: &mut impl FnMut(&str, &T) -> Result<U, E>,
+    ) -> Result<TrackConfig<U>, E> {
+        Ok(match self {
+            TrackConfig::Rigid => TrackConfig::Rigid,
+            TrackConfig::Continuous(c) => TrackConfig::Continuous(c.try_map("", f)?),
+            TrackConfig::Embedded(e) => TrackConfig::Embedded(e.try_map("", f)?),
+        })
+    }
 }
 
 fn or(v: Option<f64>, d: f64) -> Option<f64> {

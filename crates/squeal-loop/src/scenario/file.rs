@@ -42,8 +42,9 @@ pub struct ScenarioFile {
     pub material: MaterialSpec,
     /// The wheel's modal model and damping edits.
     pub wheel: WheelSpec,
-    /// The track (fixed numbers; `model`: `rigid`, `continuous`, `embedded`).
-    pub track: TrackConfig,
+    /// The track (`model`: `rigid`, `continuous`, `embedded`); every number may be a
+    /// distribution, drawn per case (the case's rail table is then built per case).
+    pub track: TrackConfig<Param>,
     /// One or two contacts.
     pub contacts: Vec<ContactSpec>,
     /// Analysis settings (all optional).
@@ -67,9 +68,10 @@ pub struct FrequencyRange {
 pub struct WheelSpec {
     /// Path to a `squeal-wheel-modal/1` or `/2` file (relative to the scenario) or the model inline.
     pub modal_model: ModalModelSpec,
-    /// Multiply the damping ratio of the mode(s) nearest `mode_hz` by `factor`.
+    /// Multiply the damping ratio of the mode(s) nearest `mode_hz` by `factor` (a number,
+    /// or a distribution drawn per case).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub damping_multipliers: Vec<DampingMultiplier>,
+    pub damping_multipliers: Vec<DampingMultiplier<Param>>,
     /// How the mode shapes reach the contacts: `"rigid"`, the paper's rigid transfer of the
     /// point-0 shapes, or `"field"`, the FE displacement and rotation at each contact (the
     /// nearest point of the section boundary, at the angle x / r of its forward offset; needs
@@ -99,14 +101,16 @@ pub enum ModalModelSpec {
     Inline(serde_json::Value),
 }
 
-/// A damping edit of the paper's damping study.
+/// A damping edit of the paper's damping study: a number as the factor (`T = f64`), or in a
+/// scenario file a number or a distribution (`T = Param`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub struct DampingMultiplier {
+#[schemars(rename = "DampingMultiplier")]
+pub struct DampingMultiplier<T = f64> {
     /// Frequency near which the mode is chosen, Hz.
     pub mode_hz: f64,
     /// Factor on its damping ratio (> 0).
-    pub factor: f64,
+    pub factor: T,
 }
 
 /// One contact of a scenario.
@@ -198,14 +202,16 @@ impl AnalysisSpec {
 }
 
 /// A scenario read, checked and ready to run: the file as read plus the wheel and track
-/// models it names.
+/// models it names (with every distribution of the track and of the damping factors at its
+/// mean: the nominal models).
 #[derive(Debug, Clone)]
 pub struct Scenario {
     /// The file as read.
     pub file: ScenarioFile,
-    /// The wheel's modal model with the damping edits applied.
+    /// The wheel's modal model with the fixed damping edits applied (a drawn factor is
+    /// applied per case).
     pub wheel: WheelModel,
-    /// The track parameters with every default filled in.
+    /// The track parameters with every default filled in (a distribution at its mean).
     pub track: TrackConfig,
     /// Analysis settings.
     pub analysis: AnalysisParams,
@@ -271,14 +277,8 @@ impl Scenario {
             ));
         }
         let mut wheel = load_wheel(&file.wheel.modal_model, base_dir)?;
-        for (i, d) in file.wheel.damping_multipliers.iter().enumerate() {
-            let path = format!("wheel.damping_multipliers[{i}]");
-            ranges::FREQUENCY_HZ.check(&format!("{path}.mode_hz"), d.mode_hz)?;
-            ranges::DAMPING_FACTOR.check(&format!("{path}.factor"), d.factor)?;
-            wheel
-                .scale_damping_near(d.mode_hz, d.factor, &Default::default())
-                .map_err(wheel_error(path))?;
-        }
+        let damping = &file.wheel.damping_multipliers;
+        scale_damping(&mut wheel, damping, false, &mut Validate)?;
         if file.wheel.contact_shapes == Some(ContactShapesSpec::Field)
             && wheel.section_field().is_none()
         {
@@ -287,7 +287,7 @@ impl Scenario {
                 "\"field\" needs a wheel model with a section field (squeal-wheel-modal/2); allowed: \"rigid\" for this model, or leave it out",
             ));
         }
-        let track = file.track.resolved()?;
+        let track = resolve_track(&file.track, &mut Validate)?.resolved()?;
         let analysis = file.analysis.resolve()?;
         let scenario = Self {
             file,
@@ -325,18 +325,36 @@ impl Scenario {
 
     /// The nominal case: every distribution at its mean.
     pub fn nominal(&self) -> Result<(CaseInput, Vec<Drawn>)> {
-        self.resolve(&mut Nominal)
+        self.resolve(&mut Nominal)?.with_rail(self)
     }
 
     /// Case `index` of the Monte Carlo: its own random stream, so that the draws depend only
     /// on (seed, index).
     pub fn case(&self, index: usize) -> Result<(CaseInput, Vec<Drawn>)> {
         let mut rng = case_stream(self.file.seed, index);
-        self.resolve(&mut Draw(&mut rng))
+        self.resolve(&mut Draw(&mut rng))?.with_rail(self)
     }
 
-    /// Resolves every leaf through `s`, in the file's order.
-    fn resolve<S: Sampler>(&self, s: &mut S) -> Result<(CaseInput, Vec<Drawn>)> {
+    /// Whether a track key is a distribution (each case then has its own rail table).
+    pub fn track_is_drawn(&self) -> bool {
+        let mut drawn = false;
+        let _ = self.file.track.try_map(&mut |_, p: &Param| {
+            drawn |= !matches!(p, Param::Value(_));
+            Ok::<_, ()>(())
+        });
+        drawn
+    }
+
+    /// Whether a damping factor is a distribution (each case then has its own wheel).
+    pub fn damping_is_drawn(&self) -> bool {
+        let damping = &self.file.wheel.damping_multipliers;
+        damping.iter().any(|d| !matches!(d.factor, Param::Value(_)))
+    }
+
+    /// Resolves every leaf through `s`: speed, material and contacts in the file's order,
+    /// then the drawn track keys and the drawn damping factors (after the contacts, so that
+    /// a scenario without them draws exactly what it drew before they existed).
+    fn resolve<S: Sampler>(&self, s: &mut S) -> Result<Resolved> {
         let mut r = Recording {
             inner: s,
             drawn: Vec::new(),
@@ -350,16 +368,90 @@ impl Scenario {
             .enumerate()
             .map(|(k, c)| c.resolve(k, &mut r))
             .collect::<Result<Vec<_>>>()?;
-        Ok((
-            CaseInput {
+        let track = if self.track_is_drawn() {
+            Some(resolve_track(&self.file.track, &mut r)?.resolved()?)
+        } else {
+            None
+        };
+        let wheel = if self.damping_is_drawn() {
+            let mut wheel = self.wheel.clone();
+            scale_damping(
+                &mut wheel,
+                &self.file.wheel.damping_multipliers,
+                true,
+                &mut r,
+            )?;
+            Some(wheel)
+        } else {
+            None
+        };
+        Ok(Resolved {
+            input: CaseInput {
                 speed_m_s,
                 material,
                 contacts,
                 wheel_shapes: self.contact_shapes(),
+                wheel,
+                rail: None,
             },
-            r.drawn,
-        ))
+            drawn: r.drawn,
+            track,
+        })
     }
+}
+
+/// A case's leaves as numbers, before the case's rail table is built.
+struct Resolved {
+    input: CaseInput,
+    drawn: Vec<Drawn>,
+    /// The case's own track, when a track key is drawn.
+    track: Option<TrackConfig>,
+}
+
+impl Resolved {
+    /// The case input with the rail table of its own track, if it has one
+    /// ([`crate::study::drawn_track_table`]).
+    fn with_rail(mut self, scenario: &Scenario) -> Result<(CaseInput, Vec<Drawn>)> {
+        if let Some(track) = &self.track {
+            let table = crate::study::drawn_track_table();
+            let f = scenario.file.frequency_hz;
+            self.input.rail = crate::study::rail_table(track, f, &table)?;
+        }
+        Ok((self.input, self.drawn))
+    }
+}
+
+/// The track's numbers through `s` (each key path prefixed with `track.`), every key's
+/// range from [`ranges::track_leaf`].
+fn resolve_track(track: &TrackConfig<Param>, s: &mut impl Sampler) -> Result<TrackConfig> {
+    track.try_map(&mut |key, p| s.value(&format!("track.{key}"), p, &ranges::track_leaf(key)))
+}
+
+/// Applies the edits of `wheel.damping_multipliers` whose factor is a distribution
+/// (`drawn`) or a number (not `drawn`) to `wheel`, in order, each factor through `s`, naming
+/// each edit's path on failure.
+fn scale_damping(
+    wheel: &mut WheelModel,
+    edits: &[DampingMultiplier<Param>],
+    drawn: bool,
+    s: &mut impl Sampler,
+) -> Result<()> {
+    for (i, d) in edits.iter().enumerate() {
+        if matches!(d.factor, Param::Value(_)) == drawn {
+            continue;
+        }
+        let path = format!("wheel.damping_multipliers[{i}]");
+        ranges::FREQUENCY_HZ.check(&format!("{path}.mode_hz"), d.mode_hz)?;
+        let factor = s.value(
+            &format!("{path}.factor"),
+            &d.factor,
+            &ranges::DAMPING_FACTOR,
+        )?;
+        wheel
+            .scale_damping_near(d.mode_hz, factor, &Default::default())
+            .map_err(wheel_error(path))?;
+    }
+    Ok(())
 }
 
 /// The random stream of case `index`: PCG-64 with the state from the seed and the stream

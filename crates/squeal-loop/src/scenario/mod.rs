@@ -89,8 +89,8 @@ fn tagged_error(text: &str, at: &serde_path_to_error::Path) -> Option<(String, S
     let e = match (key, content.remove(tag)?.as_str()?) {
         ("friction", "falling") => reread::<FallingFrictionSpec>(content),
         ("friction", "constant") => reread::<ConstantFrictionSpec>(content),
-        ("track", "continuous") => reread::<track_mobility::ContinuousConfig>(content),
-        ("track", "embedded") => reread::<track_mobility::EmbeddedConfig>(content),
+        ("track", "continuous") => reread::<track_mobility::ContinuousConfig<Param>>(content),
+        ("track", "embedded") => reread::<track_mobility::EmbeddedConfig<Param>>(content),
         _ => None,
     }?;
     let inner = match e.path().to_string().as_str() {

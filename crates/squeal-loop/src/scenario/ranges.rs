@@ -65,6 +65,40 @@ pub const DAMPING_FACTOR: Range = Range::between(0.0, false, 1000.0, true, "");
 /// Monte-Carlo cases: [1, 1e7] (4000 cases take a few minutes; 1e7 is a day's run).
 pub const CASES: Range = Range::between(1.0, true, 1e7, true, "(whole number)");
 
+/// The range of the track key `key` (its path inside `track`, e.g. `pad.loss_factor`): the
+/// bounds the track model itself checks (track-mobility's `TrackConfig::resolved`), so that a
+/// number it took before is still taken and a distribution's support is held to the same
+/// bounds: Poisson's ratio in (-1, 0.5) (a positive bulk and shear modulus), loss factors and
+/// the warping constant (zero for a section that does not warp) non-negative, every other
+/// key positive. The depths of the shear centre and the centroid are also checked against
+/// the rail height when a case's track is built.
+pub fn track_leaf(key: &str) -> Range {
+    const UNITS: &[(&str, &str)] = &[
+        ("_n_per_m2", "N/m2"),
+        ("_n_per_m", "N/m"),
+        ("_nm_per_rad_m", "N m/(rad m)"),
+        ("_nm_per_rad", "N m/rad"),
+        ("_kg_m3", "kg/m3"),
+        ("_kg", "kg"),
+        ("_pa", "Pa"),
+        ("_m6", "m6"),
+        ("_m4", "m4"),
+        ("_m2", "m2"),
+        ("_m", "m"),
+    ];
+    let unit = UNITS
+        .iter()
+        .find(|(suffix, _)| key.ends_with(suffix))
+        .map_or("", |u| u.1);
+    if key.ends_with("poisson") {
+        Range::between(-1.0, false, 0.5, false, "")
+    } else if key.ends_with("loss_factor") || key.ends_with("warping_constant_m6") {
+        Range::non_negative(unit)
+    } else {
+        Range::positive(unit)
+    }
+}
+
 /// Where each range shows in the schema: (definition, property, range, note). An empty
 /// definition is the schema's root. Properties are found in the definition's variants too.
 const IN_SCHEMA: &[(&str, &str, &Range, &str)] = &[
