@@ -56,6 +56,7 @@ mod occurrence;
 mod open_loop;
 mod provenance;
 pub mod scenario;
+pub mod sensitivity;
 mod study;
 mod study_summary;
 

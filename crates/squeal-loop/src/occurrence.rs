@@ -148,20 +148,25 @@ pub fn band_occurrence(
         .collect()
 }
 
+/// The group of each mode: the lowest index with the same natural frequency (within 1e-6
+/// relative), so that the two members of a degenerate pair count as one mode.
+pub(crate) fn degenerate_groups(mode_hz: &[f64]) -> Vec<usize> {
+    (0..mode_hz.len())
+        .map(|i| {
+            (0..=i)
+                .find(|&j| (mode_hz[j] - mode_hz[i]).abs() <= 1e-6 * mode_hz[i])
+                .unwrap_or(i)
+        })
+        .collect()
+}
+
 /// Occurrence per dominant wheel mode, for modes that squeal in at least one case; by mode
 /// frequency. `mode_hz[i]` is the natural frequency of mode i. The two members of a
 /// degenerate pair (equal frequencies within 1e-6 relative) count as one mode, reported
 /// under the lower index.
 pub fn mode_occurrence(records: &[CaseRecord], mode_hz: &[f64]) -> Vec<ModeOccurrence> {
     let n = analysed(records) as f64;
-    // Group id of each mode: the lowest index with the same frequency.
-    let group: Vec<usize> = (0..mode_hz.len())
-        .map(|i| {
-            (0..=i)
-                .find(|&j| (mode_hz[j] - mode_hz[i]).abs() <= 1e-6 * mode_hz[i])
-                .unwrap_or(i)
-        })
-        .collect();
+    let group = degenerate_groups(mode_hz);
     let mut cases = vec![0usize; mode_hz.len()];
     let mut freqs: Vec<Vec<f64>> = vec![Vec::new(); mode_hz.len()];
     let mut growth: Vec<Vec<f64>> = vec![Vec::new(); mode_hz.len()];

@@ -106,12 +106,7 @@ impl<'s> Study<'s> {
     pub fn run_case(&self, index: usize) -> CaseRecord {
         match self.scenario.case(index) {
             Ok((input, drawn)) => self.analyse_input(index, &input, drawn),
-            Err(e) => CaseRecord {
-                index,
-                drawn: Vec::new(),
-                dropped: Vec::new(),
-                outcome: Err(e.to_string()),
-            },
+            Err(e) => failed_record(index, e.to_string()),
         }
     }
 
@@ -148,6 +143,37 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        self.run_each(cases, threads, progress, &|i| self.run_case(i))
+    }
+
+    /// Runs the case at each point of `points` (one quantile per distribution leaf,
+    /// [`Scenario::case_at`]; record `i` for point `i`) like [`Study::run`].
+    pub fn run_points(
+        &self,
+        points: &[Vec<f64>],
+        threads: Option<usize>,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Vec<CaseRecord>> {
+        self.run_each(
+            points.len(),
+            threads,
+            progress,
+            &|i| match self.scenario.case_at(&points[i]) {
+                Ok((input, drawn)) => self.analyse_input(i, &input, drawn),
+                Err(e) => failed_record(i, e.to_string()),
+            },
+        )
+    }
+
+    /// `case(i)` for `i` in `0..n` on `threads` threads, in order, after checking the threads
+    /// and the nominal case; an error if every case failed.
+    fn run_each(
+        &self,
+        n: usize,
+        threads: Option<usize>,
+        progress: &(dyn Fn() + Sync),
+        case: &(dyn Fn(usize) -> CaseRecord + Sync),
+    ) -> Result<Vec<CaseRecord>> {
         if let Some(t) = threads {
             Range::between(1.0, true, MAX_THREADS as f64, true, "(whole number)")
                 .check("threads", t as f64)?;
@@ -158,10 +184,10 @@ impl<'s> Study<'s> {
             .build()
             .map_err(|e| invalid("threads", e.to_string()))?;
         let records: Vec<CaseRecord> = pool.install(|| {
-            (0..cases)
+            (0..n)
                 .into_par_iter()
                 .map(|i| {
-                    let r = self.run_case(i);
+                    let r = case(i);
                     progress();
                     r
                 })
@@ -169,6 +195,16 @@ impl<'s> Study<'s> {
         });
         some_case_succeeded(&records)?;
         Ok(records)
+    }
+}
+
+/// The record of a case that could not be formed.
+fn failed_record(index: usize, error: String) -> CaseRecord {
+    CaseRecord {
+        index,
+        drawn: Vec::new(),
+        dropped: Vec::new(),
+        outcome: Err(error),
     }
 }
 

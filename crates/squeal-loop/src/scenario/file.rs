@@ -3,7 +3,7 @@
 use super::contact::{CreepageSpec, FastsimSpec, FrictionSpec, GeometrySpec, MaterialSpec};
 use super::param::{Param, Range};
 use super::ranges;
-use super::sampler::{Draw, Nominal, Sampler, Validate};
+use super::sampler::{AtQuantiles, Draw, Nominal, Sampler, Validate};
 use crate::analysis::AnalysisParams;
 use crate::case_model::{CaseInput, ContactInput};
 use crate::crossings::ScanParams;
@@ -333,6 +333,31 @@ impl Scenario {
     pub fn case(&self, index: usize) -> Result<(CaseInput, Vec<Drawn>)> {
         let mut rng = case_stream(self.file.seed, index);
         self.resolve(&mut Draw(&mut rng))?.with_rail(self)
+    }
+
+    /// The JSON paths of the distribution leaves, in the order they are drawn (the inputs of
+    /// a sensitivity analysis).
+    pub fn drawn_leaves(&self) -> Result<Vec<String>> {
+        let r = self.resolve(&mut Validate)?;
+        Ok(r.drawn.into_iter().map(|d| d.0).collect())
+    }
+
+    /// The case with every distribution leaf at its quantile in `quantiles` (one per leaf
+    /// of [`Scenario::drawn_leaves`], in that order): a point of a sampling design.
+    pub fn case_at(&self, quantiles: &[f64]) -> Result<(CaseInput, Vec<Drawn>)> {
+        let mut s = AtQuantiles { quantiles, used: 0 };
+        let r = self.resolve(&mut s)?;
+        if s.used != quantiles.len() {
+            return Err(invalid(
+                "quantiles",
+                format!(
+                    "{} given for {} distribution leaves",
+                    quantiles.len(),
+                    s.used
+                ),
+            ));
+        }
+        r.with_rail(self)
     }
 
     /// Whether a track key is a distribution (each case then has its own rail table).

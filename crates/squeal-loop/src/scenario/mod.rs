@@ -21,8 +21,8 @@ pub use file::{
     AnalysisSpec, ContactShapesSpec, ContactSpec, DampingMultiplier, Drawn, FrequencyRange,
     ModalModelSpec, SCENARIO_SCHEMA, Scenario, ScenarioFile, WheelSpec, case_stream,
 };
-pub use param::{Compact, Param, Range};
-pub use sampler::{Draw, FixedOnly, Nominal, Sampler, Validate};
+pub use param::{Compact, Param, Range, normal_quantile};
+pub use sampler::{AtQuantiles, Draw, FixedOnly, Nominal, Sampler, Validate};
 
 use crate::error::{Result, invalid};
 

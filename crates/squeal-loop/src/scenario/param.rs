@@ -214,6 +214,21 @@ impl Param {
         }
     }
 
+    /// The value at quantile `u` in [0, 1] (the inverse of the distribution function: how a
+    /// sampling design such as Saltelli's places its points); the value itself for a fixed
+    /// value. A normal or log-normal quantile is held within [`SUPPORT_SIGMAS`] standard
+    /// deviations (the support that [`Param::validate`] checks), so that u = 0 gives a
+    /// finite value.
+    pub fn quantile(&self, u: f64) -> f64 {
+        let z = || normal_quantile(u).clamp(-SUPPORT_SIGMAS, SUPPORT_SIGMAS);
+        match *self {
+            Self::Value(v) => v,
+            Self::Uniform(lo, hi) => lo + (hi - lo) * u,
+            Self::Normal(mean, sd) => mean + sd * z(),
+            Self::LogNormal(mu, sigma) => (mu + sigma * z()).exp(),
+        }
+    }
+
     /// A draw from the distribution (the value itself for a fixed value).
     pub fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
         match *self {
@@ -224,6 +239,67 @@ impl Param {
                 LogNormal::new(mu, sigma).map_or(mu.exp(), |d| d.sample(rng))
             }
         }
+    }
+}
+
+/// The standard normal quantile Φ⁻¹(p) (−inf at 0, +inf at 1, NaN outside [0, 1]): Acklam's
+/// rational approximations (P. J. Acklam, "An algorithm for computing the inverse normal
+/// cumulative distribution function", 2003; relative error below 1.15e-9 over (0, 1)), a
+/// central one for 0.02425 <= p <= 0.97575 and one in sqrt(-2 ln p) for each tail.
+pub fn normal_quantile(p: f64) -> f64 {
+    const A: [f64; 6] = [
+        -3.969683028665376e1,
+        2.209460984245205e2,
+        -2.759285104469687e2,
+        1.383577518672690e2,
+        -3.066479806614716e1,
+        2.506628277459239,
+    ];
+    const B: [f64; 5] = [
+        -5.447609879822406e1,
+        1.615858368580409e2,
+        -1.556989798598866e2,
+        6.680131188771972e1,
+        -1.328068155288572e1,
+    ];
+    const C: [f64; 6] = [
+        -7.784894002430293e-3,
+        -3.223964580411365e-1,
+        -2.400758277161838,
+        -2.549732539343734,
+        4.374664141464968,
+        2.938163982698783,
+    ];
+    const D: [f64; 4] = [
+        7.784695709041462e-3,
+        3.224671290700398e-1,
+        2.445134137142996,
+        3.754408661907416,
+    ];
+    const LOW: f64 = 0.02425;
+    if !(0.0..=1.0).contains(&p) {
+        return f64::NAN;
+    }
+    if p == 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    if p == 1.0 {
+        return f64::INFINITY;
+    }
+    let tail = |q: f64| {
+        let q = (-2.0 * q.ln()).sqrt();
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
+            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    if p < LOW {
+        tail(p)
+    } else if p > 1.0 - LOW {
+        -tail(1.0 - p)
+    } else {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
     }
 }
 
@@ -356,6 +432,35 @@ mod tests {
         let mean = draws.iter().sum::<f64>() / draws.len() as f64;
         // Standard error of the mean: (8/√12)/√20000 = 0.016; 5 sigma.
         assert!((mean - 21.0).abs() < 0.08, "{mean}");
+    }
+
+    #[test]
+    fn the_normal_quantile_inverts_the_distribution_of_normal_draws() {
+        // Second method: the fraction of 200000 standard normal draws below Φ⁻¹(p) is p
+        // (binomial standard error sqrt(p (1 - p) / n) <= 1.1e-3; 5 of them).
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(11);
+        let mut z: Vec<f64> = (0..200_000)
+            .map(|_| Normal::new(0.0, 1.0).unwrap().sample(&mut rng))
+            .collect();
+        z.sort_by(f64::total_cmp);
+        for p in [0.001, 0.01, 0.02425, 0.1, 0.3, 0.5, 0.8, 0.97575, 0.995] {
+            let q = normal_quantile(p);
+            let below = z.partition_point(|&v| v < q) as f64 / z.len() as f64;
+            let se = (p * (1.0 - p) / z.len() as f64).sqrt();
+            assert!((below - p).abs() < 5.0 * se, "p {p}: {below}");
+            // Symmetry Φ⁻¹(1 - p) = -Φ⁻¹(p), within twice the stated error (at p = 0.02425
+            // one side takes the central formula and the other a tail).
+            let asym = (normal_quantile(1.0 - p) + q).abs();
+            assert!(asym < 2.3e-9 * q.abs().max(1.0), "p {p}: {asym}");
+        }
+        assert_eq!(normal_quantile(0.5), 0.0);
+        assert_eq!(normal_quantile(0.0), f64::NEG_INFINITY);
+        assert!(normal_quantile(1.5).is_nan());
+        // The quantile of a distribution stays inside the support that validate checks.
+        let ln = Param::LogNormal(0.0, 0.5);
+        assert_eq!(ln.quantile(0.0), (-SUPPORT_SIGMAS * 0.5).exp());
+        assert_eq!(Param::Uniform(2.0, 4.0).quantile(0.25), 2.5);
+        assert_eq!(Param::Value(3.0).quantile(0.9), 3.0);
     }
 
     #[test]
