@@ -55,6 +55,10 @@ enum Command {
     /// grow, their limit-cycle amplitude and level.
     #[command(allow_negative_numbers = true)]
     Simulate(commands::simulate::Args),
+    /// Variance-based sensitivity (Sobol indices) of squeal per wheel mode to every drawn
+    /// input.
+    #[command(allow_negative_numbers = true)]
+    Sensitivity(commands::sensitivity::Args),
     /// Eigenvalue loci of one case's open loop (Re/Im of lambda against frequency).
     #[command(allow_negative_numbers = true)]
     Loci(commands::loci::Args),
@@ -88,6 +92,7 @@ fn main() -> ExitCode {
         Command::Damping(args) => commands::damping::run(&args),
         Command::WheelFe(args) => commands::wheel_fe::run(&args),
         Command::Loci(args) => commands::loci::run(&args),
+        Command::Sensitivity(args) => commands::sensitivity::run(&args),
         Command::Simulate(args) => commands::simulate::run(&args),
     };
     match result {

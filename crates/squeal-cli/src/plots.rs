@@ -432,3 +432,70 @@ pub fn simulation(set: &mut ResultSet, label: &str, sim: &Simulation) -> Result<
     }
     Ok(written)
 }
+
+/// The Sobol indices of squeal occurrence as two maps, one cell per input (across, numbered
+/// as in `sensitivity.csv`) and wheel mode (up, numbered by rising natural frequency among
+/// the modes with indices; the frequencies are in `sensitivity.csv`): the total index
+/// (`sensitivity-total`) and the first-order index (`sensitivity-first`), each coloured
+/// over [0, 1] (the scenario is named in each file's provenance). Needs two inputs and two modes with indices; returns the names written
+/// (none otherwise).
+pub fn sensitivity(
+    set: &mut ResultSet,
+    report: &squeal_loop::sensitivity::SensitivityReport,
+) -> Result<Vec<String>> {
+    use squeal_loop::sensitivity::Quantity;
+    let squeals: Vec<_> = report
+        .indices
+        .iter()
+        .filter(|e| e.output == Quantity::Squeals)
+        .collect();
+    // By rising frequency already (the report's order).
+    let mut modes: Vec<usize> = squeals.iter().map(|e| e.mode_index).collect();
+    modes.dedup();
+    let inputs: Vec<f64> = (1..=report.inputs.len()).map(|i| i as f64).collect();
+    let rank: Vec<f64> = (1..=modes.len()).map(|m| m as f64).collect();
+    if modes.len() < 2 || inputs.len() < 2 {
+        return Ok(Vec::new());
+    }
+    let mut names = Vec::new();
+    for (rel, what, pick) in [
+        (
+            "sensitivity-total",
+            "Total index S_T of squeal occurrence",
+            (|e: &squeal_loop::sensitivity::IndexEntry| e.total) as fn(&_) -> f64,
+        ),
+        (
+            "sensitivity-first",
+            "First-order index S_1 of squeal occurrence",
+            |e| e.first_order,
+        ),
+    ] {
+        // Input-major cells; an input without an estimate for a mode is drawn as 0.
+        let mut level = vec![0.0; inputs.len() * modes.len()];
+        for e in &squeals {
+            let i = report.inputs.iter().position(|p| *p == e.input);
+            let m = modes.iter().position(|&m| m == e.mode_index);
+            if let (Some(i), Some(m)) = (i, m) {
+                level[i * modes.len() + m] = pick(e);
+            }
+        }
+        names.extend(figure(set, rel, |base| {
+            figures::heatmap(
+                base,
+                &FORMATS,
+                &figures::Heatmap {
+                    title: what,
+                    x: figures::Axis::linear("Input (number in sensitivity.csv)"),
+                    y: figures::Axis::linear("Wheel mode (by rising frequency)"),
+                    time_s: &inputs,
+                    frequency_hz: &rank,
+                    level_db: &level,
+                    level_label: what,
+                    level_range_db: Some([0.0, 1.0]),
+                    ..Default::default()
+                },
+            )
+        })?);
+    }
+    Ok(names)
+}

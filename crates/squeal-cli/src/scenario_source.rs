@@ -64,15 +64,20 @@ impl Draws {
 
     /// `--threads`, checked: 1 to [`MAX_THREADS`](squeal_loop::MAX_THREADS).
     pub fn threads(&self) -> Result<Option<usize>> {
-        let range = squeal_loop::scenario::Range::between(
-            1.0,
-            true,
-            squeal_loop::MAX_THREADS as f64,
-            true,
-            "(whole number)",
-        );
-        crate::flags::whole_opt("--threads", self.threads, &range)
+        threads(self.threads)
     }
+}
+
+/// `--threads`, checked: 1 to [`MAX_THREADS`](squeal_loop::MAX_THREADS).
+pub fn threads(value: Option<i64>) -> Result<Option<usize>> {
+    let range = squeal_loop::scenario::Range::between(
+        1.0,
+        true,
+        squeal_loop::MAX_THREADS as f64,
+        true,
+        "(whole number)",
+    );
+    crate::flags::whole_opt("--threads", value, &range)
 }
 
 /// A loaded scenario with the text it came from (hashed into every result).

@@ -32,7 +32,10 @@ fn drawn() -> Value {
     s
 }
 
-fn results(records: &[CaseRecord]) -> Vec<(Vec<(String, f64)>, Vec<(f64, f64)>)> {
+/// A case's draws and its (frequency, Re λ) of every possible squeal frequency.
+type CaseResult = (Vec<(String, f64)>, Vec<(f64, f64)>);
+
+fn results(records: &[CaseRecord]) -> Vec<CaseResult> {
     records
         .iter()
         .map(|r| {
@@ -83,6 +86,8 @@ fn the_contact_draws_do_not_change_when_track_and_damping_are_drawn() {
 }
 
 #[test]
+// A mode that is not edited keeps its damping ratio bit for bit.
+#[allow(clippy::float_cmp)]
 fn a_drawn_damping_factor_scales_the_chosen_mode_in_that_case_only() {
     let s = load(&drawn());
     for i in 0..3 {

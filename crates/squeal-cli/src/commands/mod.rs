@@ -5,6 +5,7 @@ pub mod damping;
 pub mod loci;
 pub mod mobility;
 pub mod schema;
+pub mod sensitivity;
 pub mod simulate;
 pub mod sweep;
 pub mod validate;

@@ -251,7 +251,7 @@ pub fn normal_quantile(p: f64) -> f64 {
         -3.969683028665376e1,
         2.209460984245205e2,
         -2.759285104469687e2,
-        1.383577518672690e2,
+        1.383_577_518_672_69e2,
         -3.066479806614716e1,
         2.506628277459239,
     ];
@@ -280,10 +280,10 @@ pub fn normal_quantile(p: f64) -> f64 {
     if !(0.0..=1.0).contains(&p) {
         return f64::NAN;
     }
-    if p == 0.0 {
+    if p <= 0.0 {
         return f64::NEG_INFINITY;
     }
-    if p == 1.0 {
+    if p >= 1.0 {
         return f64::INFINITY;
     }
     let tail = |q: f64| {
@@ -435,6 +435,8 @@ mod tests {
     }
 
     #[test]
+    // The quantiles of the ends, the centre and a uniform are exact in floating point.
+    #[allow(clippy::float_cmp)]
     fn the_normal_quantile_inverts_the_distribution_of_normal_draws() {
         // Second method: the fraction of 200000 standard normal draws below Φ⁻¹(p) is p
         // (binomial standard error sqrt(p (1 - p) / n) <= 1.1e-3; 5 of them).

@@ -22,8 +22,10 @@
 use crate::scenario::case_stream;
 use rand::RngExt;
 
-/// Rows needed for an estimate.
-pub const MIN_ROWS: usize = 2;
+/// Rows needed for an estimate: with fewer, a bootstrap resample repeats too few distinct
+/// rows for its interval to mean anything (and a variance from under 16 values is itself
+/// uncertain by more than a third, sqrt(2 / (2 n - 1)) for normal data).
+pub const MIN_ROWS: usize = 8;
 
 /// Indices of one input.
 #[derive(Debug, Clone, Copy, PartialEq)]

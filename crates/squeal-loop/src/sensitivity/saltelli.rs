@@ -121,6 +121,8 @@ mod tests {
     use super::*;
 
     #[test]
+    // The design copies numbers: exact comparison is the check.
+    #[allow(clippy::float_cmp)]
     fn ab_i_takes_column_i_from_b_and_the_rest_from_a() {
         let d = SaltelliDesign::new(3, 5, 7).unwrap();
         assert_eq!(d.runs(), 25);
