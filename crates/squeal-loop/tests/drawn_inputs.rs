@@ -11,20 +11,11 @@ use squeal_loop::{CaseRecord, Study, drawn_track_table};
 use std::path::Path;
 use track_mobility::{RailMobilityTable, TrackConfig, rail_mobility};
 
-/// Three modes, two uncertain contacts, a continuous track with drawn pad and rail keys and
+/// [`uncertain`] with μs drawn, a continuous track with drawn pad and rail keys and
 /// a drawn damping factor on the 2480 Hz mode.
 fn drawn() -> Value {
-    let mut tread = tread(21.0);
-    tread["normal_force_kn"] = json!({ "U": [17, 25] });
-    tread["friction"]["mu_static"] = json!({ "U": [0.25, 0.4] });
-    let mut flange = flange_back(3.0);
-    flange["normal_force_kn"] = json!({ "U": [0, 6.5] });
-    let modes = vec![
-        mode(1270.0, 2e-3, [0.02, 0.25, 0.08, 0.9, 0.1, 0.3]),
-        mode(1420.0, 1e-3, [0.0, 0.15, 0.05, 0.5, 0.0, 0.0]),
-        mode(2480.0, 1e-3, [0.0, 0.05, 0.15, 0.2, 0.0, 0.0]),
-    ];
-    let mut s = scenario(modes, vec![tread, flange], [500.0, 3000.0], json!({}));
+    let mut s = uncertain();
+    s["contacts"][0]["friction"]["mu_static"] = json!({ "U": [0.25, 0.4] });
     s["track"] = json!({ "model": "continuous",
         "rail": { "loss_factor": { "U": [0.01, 0.03] } },
         "pad": { "vertical_stiffness_n_per_m": { "LN": [19.67, 0.4] }, "loss_factor": { "U": [0.15, 0.35] } } });
@@ -133,7 +124,7 @@ fn a_cases_rail_table_is_its_drawn_track_within_1e_minus_3() {
     // Documented at `drawn_track_table`: midpoint tolerance 1e-3, measured 7.4e-4 on the
     // default track. Two drawn tracks of the scenario, and the nominal one.
     let s = load(&drawn());
-    let f = [0.95 * 500.0, 1.05 * 3000.0];
+    let f = [0.95 * 100.0, 1.05 * 5000.0];
     for i in [0, 1] {
         let (input, drawn) = s.case(i).unwrap();
         let draw = |k: &str| drawn.iter().find(|d| d.0 == k).unwrap().1;

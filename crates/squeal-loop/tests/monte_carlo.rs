@@ -8,22 +8,6 @@ use squeal_loop::Study;
 use squeal_loop::scenario::Scenario;
 use std::path::Path;
 
-fn uncertain() -> serde_json::Value {
-    let mut tread = tread(21.0);
-    tread["normal_force_kn"] = json!({ "U": [17, 25] });
-    tread["creepage"]["y"] = json!({ "U": [-0.0651, -0.0434] });
-    let mut flange = flange_back(3.0);
-    flange["normal_force_kn"] = json!({ "U": [0, 6.5] });
-    let modes = vec![
-        mode(1270.0, 2e-3, [0.02, 0.25, 0.08, 0.9, 0.1, 0.3]),
-        mode(1420.0, 1e-3, [0.0, 0.15, 0.05, 0.5, 0.0, 0.0]),
-        mode(2480.0, 1e-3, [0.0, 0.05, 0.15, 0.2, 0.0, 0.0]),
-    ];
-    let mut s = scenario(modes, vec![tread, flange], [100.0, 5000.0], json!({}));
-    s["speed_m_s"] = json!({ "U": [1.9, 3.6] });
-    s
-}
-
 fn unstable(records: &[squeal_loop::CaseRecord]) -> Vec<(usize, Vec<(f64, f64)>)> {
     records
         .iter()
