@@ -101,8 +101,8 @@ pub enum ModalModelSpec {
     Inline(serde_json::Value),
 }
 
-/// A damping edit of the paper's damping study: a number as the factor (`T = f64`), or in a
-/// scenario file a number or a distribution (`T = Param`).
+/// A damping edit of the paper's damping study. In a scenario file the factor may be a
+/// distribution, drawn per case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 #[schemars(rename = "DampingMultiplier")]

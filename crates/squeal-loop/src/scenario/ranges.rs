@@ -91,13 +91,20 @@ pub fn track_leaf(key: &str) -> Range {
         .find(|(suffix, _)| key.ends_with(suffix))
         .map_or("", |u| u.1);
     if key.ends_with("poisson") {
-        Range::between(-1.0, false, 0.5, false, "")
+        TRACK_POISSON
     } else if key.ends_with("loss_factor") || key.ends_with("warping_constant_m6") {
         Range::non_negative(unit)
     } else {
         Range::positive(unit)
     }
 }
+
+/// Poisson's ratio of the rail steel: (-1, 0.5) ([`track_leaf`]).
+pub const TRACK_POISSON: Range = Range::between(-1.0, false, 0.5, false, "");
+/// A track key that may be zero ([`track_leaf`]): loss factors, the warping constant.
+const TRACK_NON_NEGATIVE: Range = Range::non_negative("");
+/// Every other track key ([`track_leaf`]).
+const TRACK_POSITIVE: Range = Range::positive("");
 
 /// Where each range shows in the schema: (definition, property, range, note). An empty
 /// definition is the schema's root. Properties are found in the definition's variants too.
@@ -148,6 +155,107 @@ const IN_SCHEMA: &[(&str, &str, &Range, &str)] = &[
     ("FrequencyRange", "max", &FREQUENCY_HZ, "above min"),
     ("DampingMultiplier", "mode_hz", &FREQUENCY_HZ, ""),
     ("DampingMultiplier", "factor", &DAMPING_FACTOR, ""),
+    ("RailConfig", "poisson", &TRACK_POISSON, ""),
+    ("RailConfig", "young_pa", &TRACK_POSITIVE, ""),
+    ("RailConfig", "density_kg_m3", &TRACK_POSITIVE, ""),
+    ("RailConfig", "area_m2", &TRACK_POSITIVE, ""),
+    ("RailConfig", "i_vertical_m4", &TRACK_POSITIVE, ""),
+    ("RailConfig", "i_lateral_m4", &TRACK_POSITIVE, ""),
+    (
+        "RailConfig",
+        "shear_coefficient_vertical",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "RailConfig",
+        "shear_coefficient_lateral",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("RailConfig", "torsion_constant_m4", &TRACK_POSITIVE, ""),
+    ("RailConfig", "polar_moment_m4", &TRACK_POSITIVE, ""),
+    (
+        "RailConfig",
+        "shear_centre_below_head_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("RailConfig", "centroid_below_head_m", &TRACK_POSITIVE, ""),
+    ("RailConfig", "foot_below_head_m", &TRACK_POSITIVE, ""),
+    ("RailConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("RailConfig", "warping_constant_m6", &TRACK_NON_NEGATIVE, ""),
+    ("ContinuousConfig", "sleeper_spacing_m", &TRACK_POSITIVE, ""),
+    (
+        "PadConfig",
+        "vertical_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "lateral_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "longitudinal_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "rotational_stiffness_nm_per_rad",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("SleeperConfig", "mass_kg", &TRACK_POSITIVE, ""),
+    (
+        "BallastConfig",
+        "vertical_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "BallastConfig",
+        "lateral_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "BallastConfig",
+        "longitudinal_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "vertical_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "lateral_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "longitudinal_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "rotational_stiffness_nm_per_rad_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("PadConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("BallastConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("LayerConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
 ];
 
 /// A distribution's draws stay inside its leaf's range when mean ± 6 sd (normal) or
