@@ -278,6 +278,101 @@ mod tests {
     }
 
     #[test]
+    // With one input Jansen's first-order estimate is 1 exactly (see below).
+    #[allow(clippy::float_cmp)]
+    fn each_modes_outputs_are_read_from_the_runs() {
+        use super::{Quantity, sobol_indices};
+        use crate::analysis::{CaseAnalysis, ModeParticipation, UnstableFrequency};
+        use crate::closed_loop::ClosedLoopPole;
+        use crate::study::CaseRecord;
+        use wheel_modal::{Family, Member, Mode, WheelModel};
+        // A degenerate pair (modes 0 and 1) and a mode that never squeals (2). One input x:
+        // the pair squeals (through mode 1) when x < 0.5, with two crossings, the stronger
+        // at 1000 + 100 x Hz growing at 10 x 1/s. With one input f(A_B^0) = f(B), so Jansen's
+        // first-order estimate is exactly 1.
+        let mode = |f: f64, member| Mode {
+            frequency_hz: f,
+            damping_ratio: 1e-3,
+            family: Family::Axial,
+            nodal_diameters: 2,
+            member,
+            shape: [0.0, 0.1, 0.0, 0.0, 0.0, 0.0],
+        };
+        let wheel = WheelModel::new(
+            "w",
+            "test",
+            vec![
+                mode(1000.0, Some(Member::Cos)),
+                mode(1000.0, Some(Member::Sin)),
+                mode(2000.0, None),
+            ],
+        )
+        .unwrap();
+        let d = SaltelliDesign::new(1, 64, 3).unwrap();
+        let crossing = |f: f64, re: f64, g: f64| UnstableFrequency {
+            frequency_hz: f,
+            re_lambda: re,
+            sense: 1,
+            mode: Some(ModeParticipation {
+                index: 1,
+                frequency_hz: 1000.0,
+                share: 0.9,
+            }),
+            pole: Some(ClosedLoopPole {
+                frequency_hz: f,
+                growth_rate_per_s: g,
+            }),
+        };
+        let records: Vec<CaseRecord> = (0..d.runs())
+            .map(|r| {
+                let x = d.point(r)[0];
+                let unstable = if x < 0.5 {
+                    vec![
+                        crossing(990.0, 1.1, 1.0),
+                        crossing(1000.0 + 100.0 * x, 1.5, 10.0 * x),
+                    ]
+                } else {
+                    Vec::new()
+                };
+                CaseRecord {
+                    index: r,
+                    drawn: Vec::new(),
+                    dropped: Vec::new(),
+                    outcome: Ok(CaseAnalysis {
+                        unstable,
+                        evaluations: 0,
+                        truncated: false,
+                        closed_loop: None,
+                    }),
+                }
+            })
+            .collect();
+        let e = sobol_indices(&d, &records, &["x".to_owned()], &wheel, 20, 1);
+        let outputs: Vec<Quantity> = e.iter().map(|e| e.output).collect();
+        assert_eq!(
+            outputs,
+            [
+                Quantity::Squeals,
+                Quantity::SquealHz,
+                Quantity::GrowthRatePerS
+            ]
+        );
+        assert!(e.iter().all(|e| e.mode_index == 0 && e.first_order == 1.0));
+        assert_eq!(e[0].rows, 64);
+        // squeal_hz and the growth rate exist only in rows where the three runs squeal: in
+        // A and B both (A_B^0 = B), about a quarter of the rows.
+        let both = (0..64).filter(|&j| d.point(j)[0] < 0.5 && d.point(64 + j)[0] < 0.5);
+        assert_eq!(e[1].rows, both.count());
+        // squeal_hz is the stronger crossing's 1000 + 100 x, x in [0, 0.5): a spread of 50 Hz
+        // (variance 50²/12 = 208 for uniform x, at most 50²/4), not the weaker's constant.
+        assert!(
+            e[1].variance > 50.0 && e[1].variance <= 625.0,
+            "{}",
+            e[1].variance
+        );
+    }
+
+    #[test]
     fn undefined_outputs_leave_their_rows_out() {
         // The linear model of one input, undefined in every other row: the estimate rests on
         // the rows where f(A), f(B) and f(A_B^0) are all defined.
