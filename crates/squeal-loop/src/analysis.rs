@@ -113,7 +113,10 @@ pub fn analyse(
             sense: c.sense,
             mode: participation(case, 2.0 * PI * c.frequency_hz, c.re_lambda),
             // The crossing is the criterion; a pole Newton cannot reach leaves it standing.
-            pole: pole_of_crossing(case, c.frequency_hz, c.re_lambda).ok(),
+            pole: case
+                .continues_off_axis()
+                .then(|| pole_of_crossing(case, c.frequency_hz, c.re_lambda).ok())
+                .flatten(),
         })
         .collect();
     let closed_loop = (params.closed_loop

@@ -47,6 +47,12 @@ pub struct CaseInput {
     pub contacts: Vec<ContactInput>,
     /// How the wheel's mode shapes reach the contacts (`wheel.contact_shapes`).
     pub wheel_shapes: ContactShapes,
+    /// The wheel with this case's drawn damping factors (`wheel.damping_multipliers` given
+    /// as distributions); `None`: the scenario's wheel.
+    pub wheel: Option<WheelModel>,
+    /// The rail table of this case's drawn track (`track` keys given as distributions);
+    /// `None`: the study's shared table.
+    pub rail: Option<RailMobilityTable>,
 }
 
 /// Y = Y^W + Y^R + Y^C from the parts of [`CaseModel::mobility_parts`].
@@ -83,8 +89,9 @@ pub type StackedSelectors = [[f64; 6]; DOFS_PER_CONTACT * MAX_CONTACTS];
 pub struct ElasticRail<'a> {
     /// The track models' mobility, tabulated over the band.
     pub table: &'a RailMobilityTable,
-    /// Its causal rational fit (error in band: [`RailFit::report`]).
-    pub fit: &'a RailFit,
+    /// Its causal rational fit (error in band: [`RailFit::report`]); none for a drawn track
+    /// (one fit per case would cost more than the case), whose cases then have no poles.
+    pub fit: Option<&'a RailFit>,
 }
 
 /// The model of one case: its drawn input, the wheel at the contacts, the contact laws and
@@ -253,7 +260,13 @@ impl<'a> CaseModel<'a> {
             .mobility_at(s, &mut y)
             .map_err(crate::error::wheel_error("wheel.modal_model"))?;
         if let Some(rail) = &self.rail {
-            let yr = congruence(&self.selectors, &rail.fit.mobility_at(s), &self.selectors);
+            let fit = rail.fit.ok_or_else(|| {
+                crate::error::invalid(
+                    "track",
+                    "a drawn track has no rational fit: no closed-loop poles off the frequency axis",
+                )
+            })?;
+            let yr = congruence(&self.selectors, &fit.mobility_at(s), &self.selectors);
             for (row, r) in y.iter_mut().zip(&yr) {
                 for (v, w) in row.iter_mut().zip(r) {
                     *v += w;
@@ -270,6 +283,12 @@ impl<'a> CaseModel<'a> {
     /// The linearised contact laws in loop order.
     pub fn linearised_laws(&self) -> &[LinearisedContact] {
         &self.linearised
+    }
+
+    /// Whether the open loop continues off the frequency axis ([`Self::open_loop_at`]): on a
+    /// rigid rail or through the rail's rational fit; not for a drawn track.
+    pub fn continues_off_axis(&self) -> bool {
+        self.rail.is_none_or(|r| r.fit.is_some())
     }
 
     /// Whether the rail is rigid.

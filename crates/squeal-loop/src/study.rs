@@ -3,17 +3,18 @@
 //! Case i draws its inputs from its own random stream seeded from (seed, i) and is analysed
 //! independently, so results do not depend on the thread count, the order of evaluation, or
 //! how many other cases run. Cases run in parallel with rayon; the rail mobility is
-//! tabulated once and shared, and so is its rational fit (the rail at complex frequency, for
-//! the closed-loop poles: `track_mobility::RailFit`, the one the time domain realises).
+//! tabulated once and shared, unless a track key is a distribution: each case then tabulates
+//! its own track, to the coarser [`DRAWN_TRACK_TABLE`] tolerance. A fixed elastic track also
+//! gets its rational fit, once (the rail at complex frequency, for the closed-loop poles:
+//! `track_mobility::RailFit`, the one the time domain realises); a drawn one does not (a fit
+//! costs some 0.2 s of CPU, a case's analysis a few ms), so its cases have no poles.
 
 use crate::analysis::{CaseAnalysis, analyse};
 use crate::case_model::{CaseInput, CaseModel, ElasticRail};
 use crate::error::{Result, invalid};
-use crate::scenario::{Drawn, Range, Scenario};
+use crate::scenario::{Drawn, FrequencyRange, Range, Scenario};
 use rayon::prelude::*;
-use track_mobility::{
-    MobilityParams, RailFit, RailFitParams, RailMobilityTable, TableParams, rail_mobility,
-};
+use track_mobility::{RailFit, RailFitParams, RailMobilityTable, TableParams, TrackConfig};
 
 /// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
 /// its stack (and the OS refuses a few thousand).
@@ -32,62 +33,99 @@ pub struct CaseRecord {
     pub outcome: std::result::Result<CaseAnalysis, String>,
 }
 
+/// The table of a drawn track, built once per case: the shared table's settings
+/// ([`TableParams::default`]) but refined until every interval's midpoint is predicted within
+/// 1e-3 of the row and column scale (instead of 3e-5). Measured on the default track over
+/// 95-5250 Hz at 2000 frequencies: 171 nodes instead of 405, built in about 70 ms instead
+/// of 175 ms on one core, largest error 7.4e-4 of the row and column scale (instead of
+/// 2.7e-5); the bound is tested in `tests/drawn_inputs.rs`.
+pub fn drawn_track_table() -> TableParams {
+    TableParams {
+        build_tolerance: 1e-3,
+        ..TableParams::default()
+    }
+}
+
+/// The rail table of `track` over the analysis band `f` (none for a rigid track), with a
+/// margin so that bisection at the ends stays inside the table.
+pub(crate) fn rail_table(
+    track: &TrackConfig,
+    f: FrequencyRange,
+    params: &TableParams,
+) -> Result<Option<RailMobilityTable>> {
+    let track = track.build()?;
+    if matches!(track, track_mobility::Track::Rigid) {
+        return Ok(None);
+    }
+    let table = RailMobilityTable::new(&track, 0.95 * f.min, 1.05 * f.max, params)?;
+    Ok(Some(table))
+}
+
 /// A scenario ready for its Monte Carlo.
 pub struct Study<'s> {
     scenario: &'s Scenario,
-    rail: Option<(RailMobilityTable, RailFit)>,
+    rail: Option<RailMobilityTable>,
+    fit: Option<RailFit>,
 }
 
 impl<'s> Study<'s> {
-    /// Builds the shared rail table and the rail's rational fit (neither for a rigid track;
-    /// both at once, on two threads when there are).
+    /// Builds the shared rail table (none for a rigid track; of the nominal track when a
+    /// track key is drawn) and, for a fixed elastic track, the rail's rational fit (both at
+    /// once, on two threads when there are).
     pub fn new(scenario: &'s Scenario) -> Result<Self> {
-        let track = scenario.track.build()?;
-        let rail = if matches!(track, track_mobility::Track::Rigid) {
-            None
-        } else {
-            let f = scenario.file.frequency_hz;
-            let (table, fit) = rayon::join(
-                // A margin so that bisection at the ends stays inside the table.
-                || {
-                    RailMobilityTable::new(
-                        &track,
-                        0.95 * f.min,
-                        1.05 * f.max,
-                        &TableParams::default(),
-                    )
-                },
-                // The band and settings of the time domain's rail (`squeal-time`), so that a
-                // closed-loop pole is the pole of the system `squeal simulate --linear`
-                // integrates.
-                || {
-                    let y = |omega| rail_mobility(&track, omega, &MobilityParams::default());
-                    RailFit::fit(y, f.min, f.max, &RailFitParams::default())
-                },
-            );
-            Some((table?, fit?))
+        let f = scenario.file.frequency_hz;
+        let fit = || -> Result<Option<RailFit>> {
+            if scenario.track_is_drawn() {
+                return Ok(None);
+            }
+            // The band and settings of the time domain's rail (`squeal-time`), so that a
+            // closed-loop pole is the pole of the system `squeal simulate --linear`
+            // integrates.
+            let track = scenario.track.build()?;
+            Ok(RailFit::for_track(
+                &track,
+                f.min,
+                f.max,
+                &RailFitParams::default(),
+            )?)
         };
-        Ok(Self { scenario, rail })
+        let (table, fit) = rayon::join(
+            || rail_table(&scenario.track, f, &TableParams::default()),
+            fit,
+        );
+        Ok(Self {
+            scenario,
+            rail: table?,
+            fit: fit?,
+        })
     }
 
-    /// The shared rail table, if the track is not rigid.
+    /// The shared rail table, if the track is not rigid (of the nominal track when a track
+    /// key is drawn).
     pub fn rail(&self) -> Option<&RailMobilityTable> {
-        self.rail.as_ref().map(|(table, _)| table)
+        self.rail.as_ref()
     }
 
-    /// The rail's rational fit, if the track is not rigid.
+    /// The rail's rational fit, if the track is elastic and fixed.
     pub fn rail_fit(&self) -> Option<&RailFit> {
-        self.rail.as_ref().map(|(_, fit)| fit)
+        self.fit.as_ref()
     }
 
-    /// The model of a resolved case.
+    /// The model of a resolved case: with the case's own wheel and rail table when it drew
+    /// them, else the scenario's.
     pub fn model<'a>(&'a self, input: &'a CaseInput) -> Result<CaseModel<'a>> {
+        let rail = match &input.rail {
+            Some(own) => Some(own),
+            None => self.rail.as_ref(),
+        };
         CaseModel::new(
             input,
-            &self.scenario.wheel,
-            self.rail
-                .as_ref()
-                .map(|(table, fit)| ElasticRail { table, fit }),
+            input.wheel.as_ref().unwrap_or(&self.scenario.wheel),
+            // No fit when the track is drawn: the shared one would be the nominal track's.
+            rail.map(|table| ElasticRail {
+                table,
+                fit: self.fit.as_ref(),
+            }),
             self.scenario.analysis.min_normal_force_n,
         )
     }
@@ -104,12 +142,7 @@ impl<'s> Study<'s> {
     pub fn run_case(&self, index: usize) -> CaseRecord {
         match self.scenario.case(index) {
             Ok((input, drawn)) => self.analyse_input(index, &input, drawn),
-            Err(e) => CaseRecord {
-                index,
-                drawn: Vec::new(),
-                dropped: Vec::new(),
-                outcome: Err(e.to_string()),
-            },
+            Err(e) => failed_record(index, e.to_string()),
         }
     }
 
@@ -146,6 +179,37 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        self.run_each(cases, threads, progress, &|i| self.run_case(i))
+    }
+
+    /// Runs the case at each point of `points` (one quantile per distribution leaf,
+    /// [`Scenario::case_at`]; record `i` for point `i`) like [`Study::run`].
+    pub fn run_points(
+        &self,
+        points: &[Vec<f64>],
+        threads: Option<usize>,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Vec<CaseRecord>> {
+        self.run_each(
+            points.len(),
+            threads,
+            progress,
+            &|i| match self.scenario.case_at(&points[i]) {
+                Ok((input, drawn)) => self.analyse_input(i, &input, drawn),
+                Err(e) => failed_record(i, e.to_string()),
+            },
+        )
+    }
+
+    /// `case(i)` for `i` in `0..n` on `threads` threads, in order, after checking the threads
+    /// and the nominal case; an error if every case failed.
+    fn run_each(
+        &self,
+        n: usize,
+        threads: Option<usize>,
+        progress: &(dyn Fn() + Sync),
+        case: &(dyn Fn(usize) -> CaseRecord + Sync),
+    ) -> Result<Vec<CaseRecord>> {
         if let Some(t) = threads {
             Range::between(1.0, true, MAX_THREADS as f64, true, "(whole number)")
                 .check("threads", t as f64)?;
@@ -156,10 +220,10 @@ impl<'s> Study<'s> {
             .build()
             .map_err(|e| invalid("threads", e.to_string()))?;
         let records: Vec<CaseRecord> = pool.install(|| {
-            (0..cases)
+            (0..n)
                 .into_par_iter()
                 .map(|i| {
-                    let r = self.run_case(i);
+                    let r = case(i);
                     progress();
                     r
                 })
@@ -167,6 +231,16 @@ impl<'s> Study<'s> {
         });
         some_case_succeeded(&records)?;
         Ok(records)
+    }
+}
+
+/// The record of a case that could not be formed.
+fn failed_record(index: usize, error: String) -> CaseRecord {
+    CaseRecord {
+        index,
+        drawn: Vec::new(),
+        dropped: Vec::new(),
+        outcome: Err(error),
     }
 }
 

@@ -148,6 +148,16 @@ impl TimeDomain {
         if let Some(w) = params.analysis_window_s {
             check_range("analysis_window_s", w, 0.0, false, params.duration_s, "s")?;
         }
+        if scenario.track_is_drawn() {
+            // One rail is realised per time domain, and the cases of a drawn track each have
+            // their own.
+            return Err(TimeError::Unsupported {
+                field: "track".into(),
+                message: "a track key is a distribution; the time domain simulates one \
+                          fixed track (give every track key a number)"
+                    .into(),
+            });
+        }
         let track = scenario.track.build()?;
         let rail = RailFit::for_track(&track, f.min, f.max, &params.rail)?;
         Ok(Self {

@@ -21,8 +21,8 @@ pub use file::{
     AnalysisSpec, ContactShapesSpec, ContactSpec, DampingMultiplier, Drawn, FrequencyRange,
     ModalModelSpec, SCENARIO_SCHEMA, Scenario, ScenarioFile, WheelSpec, case_stream,
 };
-pub use param::{Compact, Param, Range};
-pub use sampler::{Draw, FixedOnly, Nominal, Sampler, Validate};
+pub use param::{Compact, Param, Range, normal_quantile};
+pub use sampler::{AtQuantiles, Draw, FixedOnly, Nominal, Sampler, Validate};
 
 use crate::error::{Result, invalid};
 
@@ -89,8 +89,8 @@ fn tagged_error(text: &str, at: &serde_path_to_error::Path) -> Option<(String, S
     let e = match (key, content.remove(tag)?.as_str()?) {
         ("friction", "falling") => reread::<FallingFrictionSpec>(content),
         ("friction", "constant") => reread::<ConstantFrictionSpec>(content),
-        ("track", "continuous") => reread::<track_mobility::ContinuousConfig>(content),
-        ("track", "embedded") => reread::<track_mobility::EmbeddedConfig>(content),
+        ("track", "continuous") => reread::<track_mobility::ContinuousConfig<Param>>(content),
+        ("track", "embedded") => reread::<track_mobility::EmbeddedConfig<Param>>(content),
         _ => None,
     }?;
     let inner = match e.path().to_string().as_str() {

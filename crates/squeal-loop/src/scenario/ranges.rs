@@ -65,6 +65,47 @@ pub const DAMPING_FACTOR: Range = Range::between(0.0, false, 1000.0, true, "");
 /// Monte-Carlo cases: [1, 1e7] (4000 cases take a few minutes; 1e7 is a day's run).
 pub const CASES: Range = Range::between(1.0, true, 1e7, true, "(whole number)");
 
+/// The range of the track key `key` (its path inside `track`, e.g. `pad.loss_factor`): the
+/// bounds the track model itself checks (track-mobility's `TrackConfig::resolved`), so that a
+/// number it took before is still taken and a distribution's support is held to the same
+/// bounds: Poisson's ratio in (-1, 0.5) (a positive bulk and shear modulus), loss factors and
+/// the warping constant (zero for a section that does not warp) non-negative, every other
+/// key positive. The depths of the shear centre and the centroid are also checked against
+/// the rail height when a case's track is built.
+pub fn track_leaf(key: &str) -> Range {
+    const UNITS: &[(&str, &str)] = &[
+        ("_n_per_m2", "N/m2"),
+        ("_n_per_m", "N/m"),
+        ("_nm_per_rad_m", "N m/(rad m)"),
+        ("_nm_per_rad", "N m/rad"),
+        ("_kg_m3", "kg/m3"),
+        ("_kg", "kg"),
+        ("_pa", "Pa"),
+        ("_m6", "m6"),
+        ("_m4", "m4"),
+        ("_m2", "m2"),
+        ("_m", "m"),
+    ];
+    let unit = UNITS
+        .iter()
+        .find(|(suffix, _)| key.ends_with(suffix))
+        .map_or("", |u| u.1);
+    if key.ends_with("poisson") {
+        TRACK_POISSON
+    } else if key.ends_with("loss_factor") || key.ends_with("warping_constant_m6") {
+        Range::non_negative(unit)
+    } else {
+        Range::positive(unit)
+    }
+}
+
+/// Poisson's ratio of the rail steel: (-1, 0.5) ([`track_leaf`]).
+pub const TRACK_POISSON: Range = Range::between(-1.0, false, 0.5, false, "");
+/// A track key that may be zero ([`track_leaf`]): loss factors, the warping constant.
+const TRACK_NON_NEGATIVE: Range = Range::non_negative("");
+/// Every other track key ([`track_leaf`]).
+const TRACK_POSITIVE: Range = Range::positive("");
+
 /// Where each range shows in the schema: (definition, property, range, note). An empty
 /// definition is the schema's root. Properties are found in the definition's variants too.
 const IN_SCHEMA: &[(&str, &str, &Range, &str)] = &[
@@ -114,6 +155,107 @@ const IN_SCHEMA: &[(&str, &str, &Range, &str)] = &[
     ("FrequencyRange", "max", &FREQUENCY_HZ, "above min"),
     ("DampingMultiplier", "mode_hz", &FREQUENCY_HZ, ""),
     ("DampingMultiplier", "factor", &DAMPING_FACTOR, ""),
+    ("RailConfig", "poisson", &TRACK_POISSON, ""),
+    ("RailConfig", "young_pa", &TRACK_POSITIVE, ""),
+    ("RailConfig", "density_kg_m3", &TRACK_POSITIVE, ""),
+    ("RailConfig", "area_m2", &TRACK_POSITIVE, ""),
+    ("RailConfig", "i_vertical_m4", &TRACK_POSITIVE, ""),
+    ("RailConfig", "i_lateral_m4", &TRACK_POSITIVE, ""),
+    (
+        "RailConfig",
+        "shear_coefficient_vertical",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "RailConfig",
+        "shear_coefficient_lateral",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("RailConfig", "torsion_constant_m4", &TRACK_POSITIVE, ""),
+    ("RailConfig", "polar_moment_m4", &TRACK_POSITIVE, ""),
+    (
+        "RailConfig",
+        "shear_centre_below_head_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("RailConfig", "centroid_below_head_m", &TRACK_POSITIVE, ""),
+    ("RailConfig", "foot_below_head_m", &TRACK_POSITIVE, ""),
+    ("RailConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("RailConfig", "warping_constant_m6", &TRACK_NON_NEGATIVE, ""),
+    ("ContinuousConfig", "sleeper_spacing_m", &TRACK_POSITIVE, ""),
+    (
+        "PadConfig",
+        "vertical_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "lateral_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "longitudinal_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "PadConfig",
+        "rotational_stiffness_nm_per_rad",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("SleeperConfig", "mass_kg", &TRACK_POSITIVE, ""),
+    (
+        "BallastConfig",
+        "vertical_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "BallastConfig",
+        "lateral_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "BallastConfig",
+        "longitudinal_stiffness_n_per_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "vertical_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "lateral_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "longitudinal_stiffness_n_per_m2",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    (
+        "LayerConfig",
+        "rotational_stiffness_nm_per_rad_m",
+        &TRACK_POSITIVE,
+        "",
+    ),
+    ("PadConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("BallastConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
+    ("LayerConfig", "loss_factor", &TRACK_NON_NEGATIVE, ""),
 ];
 
 /// A distribution's draws stay inside its leaf's range when mean ± 6 sd (normal) or
