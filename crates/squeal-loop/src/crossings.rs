@@ -217,24 +217,32 @@ fn initial_grid(f_min: f64, f_max: f64, poles: &[Pole], params: &ScanParams) -> 
     grid
 }
 
-/// For each eigenvalue of `a`, the index of its partner in `b` (greedy by distance).
+/// For each eigenvalue of `a`, the index of its partner in `b` (greedy by distance): the
+/// closest free pair is taken first, ties to the lower (i, j) in row order — the order a
+/// stable sort of the n² distances would give, found by n selection passes instead of the
+/// sort (no allocation, no sort on the per-interval path; tested equal to the sort).
 fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
     let n = a.n;
-    let mut pairs = [(0.0f64, 0usize, 0usize); MAX_N * MAX_N];
+    let mut d = [[0.0f64; MAX_N]; MAX_N];
     for i in 0..n {
         for j in 0..n {
-            pairs[i * n + j] = ((a.lam[i] - b.lam[j]).norm_sqr(), i, j);
+            d[i][j] = (a.lam[i] - b.lam[j]).norm_sqr();
         }
     }
-    let pairs = &mut pairs[..n * n];
-    pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut m = [usize::MAX; MAX_N];
     let mut used = [false; MAX_N];
-    for &(_, i, j) in pairs.iter() {
-        if m[i] == usize::MAX && !used[j] {
-            m[i] = j;
-            used[j] = true;
+    for _ in 0..n.min(b.n) {
+        let mut best: Option<(f64, usize, usize)> = None;
+        for i in (0..n).filter(|&i| m[i] == usize::MAX) {
+            for j in (0..n).filter(|&j| !used[j]) {
+                if best.is_none_or(|(v, _, _)| d[i][j].total_cmp(&v).is_lt()) {
+                    best = Some((d[i][j], i, j));
+                }
+            }
         }
+        let Some((_, i, j)) = best else { break };
+        m[i] = j;
+        used[j] = true;
     }
     m
 }
@@ -351,6 +359,46 @@ mod tests {
                 &ScanParams::default(),
             );
             assert!(below.crossings.is_empty());
+        }
+    }
+
+    /// The selection passes give the matching of the greedy over the stably sorted n² pairs
+    /// (the definition), including ties (repeated eigenvalues).
+    #[test]
+    fn matching_by_selection_equals_the_greedy_over_sorted_pairs() {
+        let mut state = 7u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            // Few distinct values, so that ties occur.
+            ((state >> 33) % 5) as f64 - 2.0
+        };
+        for n in 1..=MAX_N {
+            for _ in 0..500 {
+                let mut sample = || {
+                    let mut lam = [C::new(0.0, 0.0); MAX_N];
+                    for v in lam.iter_mut().take(n) {
+                        *v = C::new(next(), next());
+                    }
+                    Sample { f: 0.0, n, lam }
+                };
+                let (a, b) = (sample(), sample());
+                let mut pairs: Vec<(f64, usize, usize)> = (0..n)
+                    .flat_map(|i| (0..n).map(move |j| (i, j)))
+                    .map(|(i, j)| ((a.lam[i] - b.lam[j]).norm_sqr(), i, j))
+                    .collect();
+                pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+                let mut expect = [usize::MAX; MAX_N];
+                let mut used = [false; MAX_N];
+                for (_, i, j) in pairs {
+                    if expect[i] == usize::MAX && !used[j] {
+                        expect[i] = j;
+                        used[j] = true;
+                    }
+                }
+                assert_eq!(match_eigenvalues(&a, &b), expect);
+            }
         }
     }
 

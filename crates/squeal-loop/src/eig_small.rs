@@ -6,6 +6,38 @@
 //! Only the active window is updated since only eigenvalues are wanted. faer's general
 //! solver is accurate but built for large matrices; this fixed-size path keeps everything on
 //! the stack (benchmarked against faer in `benches/loop.rs`, tested equal to it).
+//!
+//! # Squared magnitudes instead of `hypot`
+//! Every magnitude the iteration needs is a squared one (|z|² = re² + im², no square root)
+//! or, where a true |z| is wanted off the hot path, the scaled norm `abs`
+//! (m·√((re/m)² + (im/m)²), m = max(|re|, |im|)): libm's correctly rounded `hypot` was a third
+//! of a sweep's run time. What keeps the squares in range:
+//!
+//! * **A power-of-two scaling first.** When the largest component of the matrix lies outside
+//!   [2⁻¹⁰⁰, 2¹⁰⁰] the matrix is multiplied by 2^k so that it lies in [1, 2), and the
+//!   eigenvalues by 2^−k at the end. Both are exact in binary floating point (only the
+//!   exponents change), and every step of the iteration commutes with them, so the
+//!   eigenvalues of a matrix and of 2^k times it are the same numbers scaled (tested
+//!   bitwise). Afterwards no squared entry of the iteration can overflow (unitary
+//!   similarity keeps every entry below the Frobenius norm, ≤ 6√2·2¹⁰⁰), and a square that
+//!   underflows belongs to an entry below 2⁻⁴⁰⁰ of the largest: far under the rounding
+//!   error ε‖A‖ that bounds the eigenvalues' accuracy anyway.
+//! * **Rotations from squares** (the safe-range branch of LAPACK's `zlartg`: E. Anderson,
+//!   "Algorithm 978: Safe scaling in the Level 1 BLAS", ACM TOMS 44, 2017; D. Bindel,
+//!   J. Demmel, W. Kahan, O. Marques, "On computing Givens rotations reliably and
+//!   efficiently", ACM TOMS 28, 2002): with f = |x|², g = |x|² + |y|²,
+//!   c = f/√(f g) and s = x ȳ/√(f g), one square root and one division. When f or f·g
+//!   is not a normal number (x zero or tiny, or both tiny) the rotation is formed from the
+//!   scaled norms instead.
+//! * **Deflation on squares**: a subdiagonal entry h is set to zero when
+//!   |h|² ≤ ε² (|a|² + |d|²) for its diagonal neighbours a, d. This is at most √2 stricter
+//!   than the textbook |h| ≤ ε (|a| + |d|) (since |a| + |d| ≤ √2 √(|a|² + |d|²)); it
+//!   never deflates earlier.
+//! * **The Wilkinson shift** picks the eigenvalue of the trailing 2×2 block nearer its last
+//!   diagonal entry d by the sign of Re(½(a − d)·conj(δ)) (δ the discriminant's root: the
+//!   two candidates are d + ½(a − d) ± δ), the same choice as comparing the two distances,
+//!   and takes the complex root algebraically (`sqrt`) rather than through polar form
+//!   (atan2, sin, cos).
 
 use num_complex::Complex64 as C;
 
@@ -17,11 +49,18 @@ pub type SmallMat = [[C; MAX_N]; MAX_N];
 
 const ZERO: C = C::new(0.0, 0.0);
 
-/// The eigenvalues of the leading `n`×`n` block of `a` (destroyed) into `out[..n]`.
-/// Returns false if the iteration did not converge (never seen on loop matrices; the caller
-/// then falls back to faer).
+/// ε² for the deflation test on squared magnitudes.
+const EPS2: f64 = f64::EPSILON * f64::EPSILON;
+
+/// Largest components inside [2⁻¹⁰⁰, 2¹⁰⁰] need no scaling.
+const UNSCALED_RANGE: (f64, f64) = (7.888609052210118e-31, 1.2676506002282294e30);
+
+/// The eigenvalues of the leading `n`×`n` block of `a` (destroyed) into `out[..n]`, in the
+/// order they deflate (no sorting). Returns false if the iteration did not converge (never
+/// seen on loop matrices; the caller then falls back to faer).
 pub fn eigenvalues(a: &mut SmallMat, n: usize, out: &mut [C; MAX_N]) -> bool {
     debug_assert!(n <= MAX_N);
+    let unscale = scale_to_safe_range(a, n);
     hessenberg(a, n);
     let mut hi = n;
     let mut iter = 0usize;
@@ -31,16 +70,16 @@ pub fn eigenvalues(a: &mut SmallMat, n: usize, out: &mut [C; MAX_N]) -> bool {
         // Find the start l of the active unreduced block ending at h.
         let mut l = h;
         while l > 0 {
-            let off = a[l][l - 1].norm();
-            let diag = a[l][l].norm() + a[l - 1][l - 1].norm();
-            if off <= f64::EPSILON * diag || off < f64::MIN_POSITIVE {
+            let off = a[l][l - 1].norm_sqr();
+            let diag = a[l][l].norm_sqr() + a[l - 1][l - 1].norm_sqr();
+            if off <= EPS2 * diag {
                 a[l][l - 1] = ZERO;
                 break;
             }
             l -= 1;
         }
         if l == h {
-            out[h] = a[h][h];
+            out[h] = a[h][h] * unscale;
             hi = h;
             since_deflation = 0;
             continue;
@@ -52,13 +91,73 @@ pub fn eigenvalues(a: &mut SmallMat, n: usize, out: &mut [C; MAX_N]) -> bool {
         }
         let shift = if since_deflation % 11 == 10 {
             // Exceptional shift against cycling.
-            a[h][h] + C::new(0.75 * a[h][h - 1].norm(), 0.0)
+            a[h][h] + C::new(0.75 * abs(a[h][h - 1]), 0.0)
         } else {
             wilkinson(a[h - 1][h - 1], a[h - 1][h], a[h][h - 1], a[h][h])
         };
         qr_step(a, l, h, shift);
     }
     true
+}
+
+/// |z| without `hypot`: m √((re/m)² + (im/m)²) with m = max(|re|, |im|), so that neither
+/// square can overflow or lose its digits to underflow (within an ulp or two of `hypot`).
+/// Zero for zero; infinite or NaN as `hypot` would be for non-finite z.
+fn abs(z: C) -> f64 {
+    let m = z.re.abs().max(z.im.abs());
+    if !(m > 0.0 && m.is_finite()) {
+        return z.re.abs() + z.im.abs();
+    }
+    let (x, y) = (z.re / m, z.im / m);
+    m * (x * x + y * y).sqrt()
+}
+
+/// The principal square root (Re ≥ 0), algebraically: with t = √((|re| + |z|)/2),
+/// √z = (t, im/(2t)) for re ≥ 0 and (|im|/(2t), ±t) for re < 0, the sign of im's (the
+/// algebraic form of Press et al., *Numerical Recipes*, 3rd ed., 2007, Sect. 5.5, with |z|
+/// from [`abs`]). Agrees with num-complex's polar-form `sqrt` to rounding (tested).
+fn sqrt(z: C) -> C {
+    if z.re == 0.0 && z.im == 0.0 {
+        return ZERO;
+    }
+    let t = (0.5 * (z.re.abs() + abs(z))).sqrt();
+    if z.re >= 0.0 {
+        C::new(t, z.im / (2.0 * t))
+    } else {
+        C::new(z.im.abs() / (2.0 * t), t.copysign(z.im))
+    }
+}
+
+/// Multiplies the leading n×n block by 2^k when its largest component lies outside
+/// [`UNSCALED_RANGE`], so that it lies in [1, 2) (k clamped to ±1000, enough for any finite
+/// matrix); returns 2^−k, the factor that takes the eigenvalues back. Exact, and 1 (nothing
+/// done) for a matrix in range, zero or with a non-finite entry.
+fn scale_to_safe_range(a: &mut SmallMat, n: usize) -> f64 {
+    let mut m = 0.0f64;
+    for row in a.iter().take(n) {
+        for v in row.iter().take(n) {
+            m = m.max(v.re.abs()).max(v.im.abs());
+        }
+    }
+    if m == 0.0 || !m.is_finite() || (UNSCALED_RANGE.0..=UNSCALED_RANGE.1).contains(&m) {
+        return 1.0;
+    }
+    // The binary exponent of m (−1023 for a subnormal m, which the clamp absorbs).
+    let exponent = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let k = (-exponent).clamp(-1000, 1000);
+    let up = power_of_two(k);
+    for row in a.iter_mut().take(n) {
+        for v in row.iter_mut().take(n) {
+            *v = *v * up;
+        }
+    }
+    power_of_two(-k)
+}
+
+/// 2^k for k in [−1022, 1023], from its bits.
+fn power_of_two(k: i32) -> f64 {
+    debug_assert!((-1022..=1023).contains(&k));
+    f64::from_bits(((k + 1023) as u64) << 52)
 }
 
 /// A vector x with (A − λI) x ≈ 0 for an eigenvalue λ of the leading n×n block of `a`, by
@@ -119,8 +218,9 @@ fn hessenberg(a: &mut SmallMat, n: usize) {
             continue;
         }
         let x0 = a[k + 1][k];
-        let phase = if x0.norm() > 0.0 {
-            x0 / x0.norm()
+        let nx0 = abs(x0);
+        let phase = if nx0 > 0.0 {
+            x0 / nx0
         } else {
             C::new(1.0, 0.0)
         };
@@ -158,30 +258,37 @@ fn hessenberg(a: &mut SmallMat, n: usize) {
     }
 }
 
-/// The eigenvalue of [[a, b], [c, d]] closer to d.
+/// The eigenvalue of [[a, b], [c, d]] closer to d: d + ½(a − d) ± δ with δ² = ¼(a − d)² + bc;
+/// the sign that makes |½(a − d) ± δ| the smaller is the one with Re(½(a − d) · conj(±δ))
+/// negative (|p + q|² − |p − q|² = 4 Re(p q̄)); "−" on a tie.
 fn wilkinson(a: C, b: C, c: C, d: C) -> C {
     let half = (a - d) * 0.5;
-    let disc = (half * half + b * c).sqrt();
-    let (m1, m2) = (half + disc, half - disc);
-    // d + (half ± disc) - half... eigenvalues are (a + d)/2 ± disc = d + half ± disc.
-    let (e1, e2) = (d + m1, d + m2);
-    if (e1 - d).norm() < (e2 - d).norm() {
-        e1
+    let disc = sqrt(half * half + b * c);
+    if half.re * disc.re + half.im * disc.im < 0.0 {
+        d + (half + disc)
     } else {
-        e2
+        d + (half - disc)
     }
 }
 
-/// Rotation [[c, s], [−s̄, c]] (c real) that maps (x, y) to (r, 0).
+/// Rotation [[c, s], [−s̄, c]] (c real) that maps (x, y) to (r, 0): c = |x|/√(|x|² + |y|²),
+/// s = (x/|x|) ȳ/√(|x|² + |y|²); from squared magnitudes when they are normal numbers, from
+/// the scaled norms [`abs`] otherwise (see the module docs).
 fn givens(x: C, y: C) -> (f64, C) {
-    let (nx, ny) = (x.norm(), y.norm());
-    if ny == 0.0 {
+    if y == ZERO {
         return (1.0, ZERO);
     }
+    let f = x.norm_sqr();
+    let fg = f * (f + y.norm_sqr());
+    if f >= f64::MIN_POSITIVE && (f64::MIN_POSITIVE..=f64::MAX).contains(&fg) {
+        let t = 1.0 / fg.sqrt();
+        return (f * t, x * y.conj() * t);
+    }
+    let (nx, ny) = (abs(x), abs(y));
     if nx == 0.0 {
         return (0.0, y.conj() / ny);
     }
-    let r = nx.hypot(ny);
+    let r = abs(C::new(nx, ny));
     (nx / r, (x / nx) * y.conj() / r)
 }
 
@@ -263,6 +370,133 @@ mod tests {
                 assert_same_spectrum(&out[..n], &faer_eigenvalues(&a, n), 1e-10);
             }
         }
+    }
+
+    fn scaled(a: &SmallMat, s: f64) -> SmallMat {
+        let mut b = *a;
+        for v in b.iter_mut().flatten() {
+            *v *= s;
+        }
+        b
+    }
+
+    /// Multiplying a matrix by 2^k multiplies its computed eigenvalues by 2^k exactly, in
+    /// range (no scaling) and out of it (scaled back into range first): the scaling is
+    /// exact and the iteration commutes with it.
+    #[test]
+    fn a_power_of_two_scales_the_eigenvalues_bitwise() {
+        for seed in 0..50 {
+            let a = random(6, 1000 + seed);
+            let mut base = [ZERO; MAX_N];
+            assert!(eigenvalues(&mut a.clone(), 6, &mut base));
+            for k in [-1000, -900, -500, -101, -50, 50, 101, 500, 900, 1000] {
+                let s = 2f64.powi(k);
+                let mut out = [ZERO; MAX_N];
+                assert!(eigenvalues(&mut scaled(&a, s), 6, &mut out));
+                for (x, y) in base.iter().zip(&out) {
+                    assert_eq!(*x * s, *y, "k = {k}, seed {seed}");
+                }
+            }
+        }
+    }
+
+    /// Entries near 1e±150 and 1e±300 (where |z|² of an unscaled entry would under- or
+    /// overflow), against faer on the matrix of unit scale times the factor; and a matrix
+    /// of scale 1e150 with some entries 1e-150 (their squares underflow after scaling).
+    #[test]
+    fn extreme_scales_agree_with_faer() {
+        for seed in 0..100 {
+            let a = random(6, 2000 + seed);
+            let reference = faer_eigenvalues(&a, 6);
+            for s in [1e-300, 1e-150, 1e150, 1e300] {
+                let b = scaled(&a, s);
+                let mut out = [ZERO; MAX_N];
+                assert!(eigenvalues(&mut b.clone(), 6, &mut out));
+                let back: Vec<C> = out.iter().map(|v| v / s).collect();
+                assert_same_spectrum(&back, &reference, 1e-10);
+            }
+            let mut tiny = a;
+            tiny[3][1] = C::new(1e-300, -1e-300);
+            tiny[5][0] = C::new(0.0, 1e-300);
+            tiny[2][2] = C::new(1e-300, 0.0);
+            let reference = faer_eigenvalues(&tiny, 6);
+            let mut out = [ZERO; MAX_N];
+            assert!(eigenvalues(&mut scaled(&tiny, 1e150), 6, &mut out));
+            let back: Vec<C> = out.iter().map(|v| v / 1e150).collect();
+            assert_same_spectrum(&back, &reference, 1e-10);
+        }
+    }
+
+    /// The rotation is unitary and zeros y, with |r| = √(|x|² + |y|²), on both of its
+    /// paths: unit-scale pairs, pairs at 1e±150 and 1e±300, one far smaller than the other,
+    /// both tiny, and exact zeros.
+    #[test]
+    fn givens_rotations_are_unitary_and_zero_the_second_entry() {
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(5);
+        let mut z = || C::new(rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5);
+        for _ in 0..200 {
+            let (x0, y0) = (z(), z());
+            for (sx, sy) in [
+                (1.0, 1.0),
+                (1e150, 1e150),
+                (1e-150, 1e-150),
+                (1e300, 1e300),
+                (1e-300, 1e-300),
+                (1e-170, 1.0),
+                (1.0, 1e-170),
+                (1e-200, 1e-160),
+                (0.0, 1.0),
+                (1.0, 0.0),
+                (0.0, 1e-300),
+            ] {
+                let (x, y) = (x0 * sx, y0 * sy);
+                let (c, s) = givens(x, y);
+                // Up to six roundings in s (phase, product, quotient): |s|² within 12 u.
+                assert!(
+                    (c * c + s.norm_sqr() - 1.0).abs() <= 6.0 * f64::EPSILON,
+                    "{x} {y}: {c} {s}"
+                );
+                let norm = abs(C::new(abs(x), abs(y)));
+                let r = x * c + s * y;
+                let zeroed = -s.conj() * x + y * c;
+                assert!(zeroed.norm() <= 4.0 * f64::EPSILON * norm, "{x} {y}");
+                assert!(
+                    (r.norm() - norm).abs() <= 4.0 * f64::EPSILON * norm,
+                    "{x} {y}"
+                );
+            }
+        }
+    }
+
+    /// `abs` is `hypot` to 2 ulps and `sqrt` is num-complex's polar-form root to rounding,
+    /// over 1e-300 … 1e300 and on the axes.
+    #[test]
+    fn scaled_norm_and_algebraic_root_agree_with_num_complex() {
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(11);
+        for _ in 0..2000 {
+            let e = rng.random::<f64>() * 600.0 - 300.0;
+            let r = rng.random::<f64>() * 2.0 - 1.0;
+            let i = rng.random::<f64>() * 2.0 - 1.0;
+            for z in [
+                C::new(r, i) * 10f64.powf(e),
+                C::new(r, 0.0) * 10f64.powf(e),
+                C::new(0.0, i) * 10f64.powf(e),
+                C::new(r * 1e-10, i) * 10f64.powf(e),
+            ] {
+                let (mine, theirs) = (abs(z), z.norm());
+                assert!((mine - theirs).abs() <= 2.0 * f64::EPSILON * theirs, "{z}");
+                let (mine, theirs) = (sqrt(z), z.sqrt());
+                assert!(mine.re >= 0.0);
+                assert!(
+                    (mine - theirs).norm() <= 4.0 * f64::EPSILON * theirs.norm(),
+                    "{z}: {mine} {theirs}"
+                );
+            }
+        }
+        assert_eq!(abs(ZERO), 0.0);
+        assert_eq!(sqrt(ZERO), ZERO);
+        assert!(abs(C::new(f64::INFINITY, 1.0)).is_infinite());
+        assert!(abs(C::new(f64::NAN, 0.0)).is_nan());
     }
 
     #[test]
