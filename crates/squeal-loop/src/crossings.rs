@@ -21,7 +21,7 @@
 //! This frequency scan of one case ([`scan`]) is not the Monte Carlo over cases that the
 //! `squeal sweep` command runs ([`crate::Study`]).
 
-use crate::eig_small::{MAX_N, SmallMat, eigenvalues};
+use crate::eig_small::{MAX_N, SmallMat, abs, eigenvalues};
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 
@@ -250,17 +250,18 @@ fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
 fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &ScanParams) -> bool {
     (0..a.n).any(|i| {
         let (la, lb) = (a.lam[i], b.lam[m[i]]);
-        let d = (lb - la).norm();
-        if la.norm().max(lb.norm()) + d < 0.5 {
+        let d = abs(lb - la);
+        let (na, nb) = (abs(la), abs(lb));
+        if na.max(nb) + d < 0.5 {
             return false;
         }
-        if d > params.max_relative_change * (1.0 + la.norm().min(lb.norm())) {
+        if d > params.max_relative_change * (1.0 + na.min(nb)) {
             return true;
         }
         // Ambiguous: another eigenvalue of b nearly as close.
         (0..b.n)
             .filter(|&j| j != m[i])
-            .any(|j| (b.lam[j] - la).norm() < 2.0 * d)
+            .any(|j| abs(b.lam[j] - la) < 2.0 * d)
     })
 }
 

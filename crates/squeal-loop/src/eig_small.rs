@@ -100,10 +100,15 @@ pub fn eigenvalues(a: &mut SmallMat, n: usize, out: &mut [C; MAX_N]) -> bool {
     true
 }
 
-/// |z| without `hypot`: m √((re/m)² + (im/m)²) with m = max(|re|, |im|), so that neither
-/// square can overflow or lose its digits to underflow (within an ulp or two of `hypot`).
-/// Zero for zero; infinite or NaN as `hypot` would be for non-finite z.
-fn abs(z: C) -> f64 {
+/// |z| without `hypot`: √(re² + im²) when that square is a normal number (no overflow, no
+/// digits lost to underflow: within 2 ulps of `hypot`), otherwise scaled,
+/// m √((re/m)² + (im/m)²) with m = max(|re|, |im|). Zero for zero; infinite or NaN as
+/// `hypot` would be for non-finite z. Also the loci's magnitudes in the scan.
+pub(crate) fn abs(z: C) -> f64 {
+    let s = z.norm_sqr();
+    if (f64::MIN_POSITIVE..=f64::MAX).contains(&s) {
+        return s.sqrt();
+    }
     let m = z.re.abs().max(z.im.abs());
     if !(m > 0.0 && m.is_finite()) {
         return z.re.abs() + z.im.abs();
@@ -492,6 +497,18 @@ mod tests {
                     "{z}: {mine} {theirs}"
                 );
             }
+        }
+        for z in [
+            C::new(1e-160, 1e-160),
+            C::new(3e-310, -1e-312),
+            C::new(1e200, 1e199),
+            C::new(-1e300, 1e-300),
+            C::new(1e-100, 1e-170),
+        ] {
+            assert!(
+                (abs(z) - z.norm()).abs() <= 2.0 * f64::EPSILON * z.norm(),
+                "{z}"
+            );
         }
         assert_eq!(abs(ZERO), 0.0);
         assert_eq!(sqrt(ZERO), ZERO);

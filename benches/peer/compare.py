@@ -1,0 +1,99 @@
+"""The project and its NumPy peer side by side, in one run, on one scenario (README.md).
+
+    python benches/peer/compare.py [--scenario fixtures/rigid60/scenario.json]
+        [--squeal target/release/squeal] [--threads 2] [--repeat 3]
+
+Steps: the per-case inputs are exported (`peer_inputs` example; not timed); then
+`squeal sweep SCENARIO --threads T --no-figures` and the peer (`loop_peer.py`, T processes)
+run alternately, project first and last, each timed by its wall clock; the uptime load
+average is printed before and after. Last, the crossings are compared: for every crossing
+the project reports, whether the peer has one of the same sense within 2 Hz (its grid is
+1 Hz and it interpolates linearly), and the squealing cases of both.
+"""
+
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def load_average():
+    with open("/proc/loadavg") as fh:
+        return " ".join(fh.read().split()[:3])
+
+
+def timed(cmd, env=None):
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
+    return time.perf_counter() - start
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--scenario", default=os.path.join(ROOT, "fixtures/rigid60/scenario.json"))
+    p.add_argument("--squeal", default=os.path.join(ROOT, "target/release/squeal"))
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--repeat", type=int, default=3, help="runs of the project (the peer runs repeat - 1 times, at least once)")
+    a = p.parse_args()
+    work = tempfile.mkdtemp(prefix="squeal-peer-")
+    inputs = os.path.join(work, "inputs.json")
+    subprocess.run(
+        ["cargo", "run", "--release", "-q", "-p", "squeal-loop", "--example", "peer_inputs", "--", a.scenario, inputs],
+        check=True,
+        cwd=ROOT,
+    )
+    out_dir = os.path.join(work, "sweep")
+    peer_out = os.path.join(work, "peer.json")
+    project_cmd = [a.squeal, "sweep", a.scenario, "--out", out_dir, "--no-figures", "--threads", str(a.threads)]
+    peer_cmd = [sys.executable, os.path.join(HERE, "loop_peer.py"), inputs, peer_out, "--processes", str(a.threads)]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    print(f"load average before: {load_average()}")
+    project, peer, peer_loop = [], [], []
+    for r in range(a.repeat):
+        project.append(timed(project_cmd))
+        if r < max(1, a.repeat - 1):
+            peer.append(timed(peer_cmd, env))
+            with open(peer_out) as fh:
+                peer_loop.append(json.load(fh)["wall_s"])
+    print(f"load average after:  {load_average()}")
+    med = statistics.median
+    print(f"project  `squeal sweep` ({a.threads} threads), wall: " + ", ".join(f"{t:.2f}" for t in project) + f" s (median {med(project):.2f})")
+    print(f"peer     loop_peer.py ({a.threads} processes), wall: " + ", ".join(f"{t:.1f}" for t in peer) + f" s (median {med(peer):.1f}); its loop alone: " + ", ".join(f"{t:.1f}" for t in peer_loop) + " s")
+    print(f"ratio (peer loop alone / whole project command, medians): {med(peer_loop) / med(project):.1f}x")
+    print(f"ratio (peer command / project command, medians): {med(peer) / med(project):.1f}x")
+    agreement(os.path.join(out_dir, "unstable.csv"), peer_out)
+
+
+def agreement(unstable_csv, peer_json):
+    with open(unstable_csv) as fh:
+        ours = list(csv.DictReader(fh))
+    with open(peer_json) as fh:
+        theirs = {c["index"]: c.get("crossings", []) for c in json.load(fh)["cases"]}
+    found = 0
+    for row in ours:
+        f, sense = float(row["frequency_hz"]), int(row["sense"])
+        if any(abs(f - g) <= 2.0 and s == sense for g, _, s in theirs.get(int(row["case"]), [])):
+            found += 1
+    n_peer = sum(len(v) for v in theirs.values())
+    ours_cases = {int(r["case"]) for r in ours}
+    peer_cases = {k for k, v in theirs.items() if v}
+    print(
+        f"crossings: project {len(ours)}, peer {n_peer}; of the project's, {found} "
+        f"({100.0 * found / max(1, len(ours)):.1f} %) have a peer crossing of the same sense within 2 Hz"
+    )
+    print(
+        f"squealing cases: project {len(ours_cases)}, peer {len(peer_cases)}, "
+        f"both {len(ours_cases & peer_cases)}"
+    )
+
+
+if __name__ == "__main__":
+    main()
