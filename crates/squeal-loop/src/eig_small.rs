@@ -153,7 +153,7 @@ fn scale_to_safe_range(a: &mut SmallMat, n: usize) -> f64 {
     let up = power_of_two(k);
     for row in a.iter_mut().take(n) {
         for v in row.iter_mut().take(n) {
-            *v = *v * up;
+            *v *= up;
         }
     }
     power_of_two(-k)
@@ -510,7 +510,8 @@ mod tests {
                 "{z}"
             );
         }
-        assert_eq!(abs(ZERO), 0.0);
+        assert_eq!(abs(ZERO).to_bits(), 0);
+        assert_eq!(abs(C::new(-0.0, 0.0)).to_bits(), 0);
         assert_eq!(sqrt(ZERO), ZERO);
         assert!(abs(C::new(f64::INFINITY, 1.0)).is_infinite());
         assert!(abs(C::new(f64::NAN, 0.0)).is_nan());
