@@ -31,9 +31,29 @@ def load_average():
 
 
 def timed(cmd, env=None):
+    """Wall time and CPU time (user + system of the process and its children), s."""
+    before = os.times()
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
-    return time.perf_counter() - start
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    wall = time.perf_counter() - start
+    after = os.times()
+    cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    return wall, cpu
+
+
+def without_closed_loop(scenario, work):
+    """A copy of the scenario with `analysis.closed_loop` false (no dense state-space
+    eigensolve per case; the crossings' Newton poles stay) and the wheel path absolute."""
+    with open(scenario) as fh:
+        doc = json.load(fh)
+    model = doc["wheel"]["modal_model"]
+    if isinstance(model, str):
+        doc["wheel"]["modal_model"] = os.path.join(os.path.dirname(os.path.abspath(scenario)), model)
+    doc.setdefault("analysis", {})["closed_loop"] = False
+    path = os.path.join(work, "scenario-no-closed-loop.json")
+    with open(path, "w") as fh:
+        json.dump(doc, fh)
+    return path
 
 
 def main():
@@ -42,8 +62,11 @@ def main():
     p.add_argument("--squeal", default=os.path.join(ROOT, "target/release/squeal"))
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--repeat", type=int, default=3, help="runs of the project (the peer runs repeat - 1 times, at least once)")
+    p.add_argument("--no-closed-loop", action="store_true", help="run the project with analysis.closed_loop false")
     a = p.parse_args()
     work = tempfile.mkdtemp(prefix="squeal-peer-")
+    if a.no_closed_loop:
+        a.scenario = without_closed_loop(a.scenario, work)
     inputs = os.path.join(work, "inputs.json")
     subprocess.run(
         ["cargo", "run", "--release", "-q", "-p", "squeal-loop", "--example", "peer_inputs", "--", a.scenario, inputs],
@@ -65,10 +88,13 @@ def main():
                 peer_loop.append(json.load(fh)["wall_s"])
     print(f"load average after:  {load_average()}")
     med = statistics.median
-    print(f"project  `squeal sweep` ({a.threads} threads), wall: " + ", ".join(f"{t:.2f}" for t in project) + f" s (median {med(project):.2f})")
-    print(f"peer     loop_peer.py ({a.threads} processes), wall: " + ", ".join(f"{t:.1f}" for t in peer) + f" s (median {med(peer):.1f}); its loop alone: " + ", ".join(f"{t:.1f}" for t in peer_loop) + " s")
-    print(f"ratio (peer loop alone / whole project command, medians): {med(peer_loop) / med(project):.1f}x")
-    print(f"ratio (peer command / project command, medians): {med(peer) / med(project):.1f}x")
+    pw, pc = [w for w, _ in project], [c for _, c in project]
+    qw, qc = [w for w, _ in peer], [c for _, c in peer]
+    print(f"project  `squeal sweep` ({a.threads} threads): wall " + ", ".join(f"{t:.2f}" for t in pw) + f" s (median {med(pw):.2f}); CPU " + ", ".join(f"{t:.2f}" for t in pc) + " s")
+    print(f"peer     loop_peer.py ({a.threads} processes): wall " + ", ".join(f"{t:.1f}" for t in qw) + f" s (median {med(qw):.1f}); its loop alone " + ", ".join(f"{t:.1f}" for t in peer_loop) + " s; CPU " + ", ".join(f"{t:.1f}" for t in qc) + " s")
+    print(f"ratio, wall (peer loop alone / whole project command, medians): {med(peer_loop) / med(pw):.1f}x")
+    print(f"ratio, wall (peer command / project command, medians): {med(qw) / med(pw):.1f}x")
+    print(f"ratio, CPU (peer command / project command, medians): {med(qc) / med(pc):.1f}x")
     agreement(os.path.join(out_dir, "unstable.csv"), peer_out)
 
 
