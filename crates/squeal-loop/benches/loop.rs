@@ -6,7 +6,8 @@
 //!   wheel cut to its 60 lowest modes on a rigid rail (issue 15's scenario, and the one the
 //!   NumPy peer in `benches/peer` computes);
 //! * `continuous`: the 18 m curve inner wheel (`fixtures/curve18m/inner.json`, continuous
-//!   track) with its wheel truncated to 60 modes and whole (473 modes).
+//!   track) with its wheel truncated to 60 modes (rigid transfer) and whole (473 modes, FE
+//!   field shapes).
 //!
 //! The eigensolver before issue 15 is measured by running this bench at commit fa95b3e
 //! (`docs/performance.md`), not kept here.
@@ -31,9 +32,12 @@ fn continuous(max_modes: Option<usize>) -> Scenario {
         let wheel: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(dir.join("wheel.json")).unwrap())
                 .unwrap();
+        // The first n modes as a version 1 model (rigid transfer): the section field
+        // refers to every mode of the whole model.
         let mut w = wheel.clone();
-        let modes = w["modes"].as_array_mut().unwrap();
-        modes.truncate(n);
+        w["modes"].as_array_mut().unwrap().truncate(n);
+        w.as_object_mut().unwrap().remove("section_field");
+        w["schema"] = "squeal-wheel-modal/1".into();
         v["wheel"]["modal_model"] = w;
     }
     Scenario::from_json(&v.to_string(), &dir).unwrap()
