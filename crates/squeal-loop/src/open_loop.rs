@@ -77,23 +77,37 @@ pub struct LoopMatrices {
 /// Assembles B, E and G from the total mobility `y` and the contact laws. Returns `None` if
 /// the normal block is singular (an undamped normal resonance at exactly this frequency).
 pub fn assemble(y: &ContactMatrix, laws: &[LinearisedContact]) -> Option<LoopMatrices> {
-    let nc = laws.len();
-    debug_assert!((1..=MAX_CONTACTS).contains(&nc));
+    debug_assert!((1..=MAX_CONTACTS).contains(&laws.len()));
+    // The contact count as a constant, so that the small loops below unroll.
+    if laws.len() == 1 {
+        assemble_for::<1>(y, laws)
+    } else {
+        assemble_for::<2>(y, laws)
+    }
+}
+
+/// [`assemble`] for `NC` contacts (`laws.len() == NC`).
+fn assemble_for<const NC: usize>(
+    y: &ContactMatrix,
+    laws: &[LinearisedContact],
+) -> Option<LoopMatrices> {
+    let nc = NC;
     let nt = 3 * nc;
+    // (Exactly zero is what |·| = 0 meant; a NaN entry fails `is_finite`.)
     let t = |i: usize| DOFS_PER_CONTACT * (i / 3) + TANGENTIAL[i % 3];
     let n = |k: usize| DOFS_PER_CONTACT * k + NORMAL;
     // Y_nn⁻¹ (1×1 or 2×2).
     let mut inv = [[ZERO; MAX_CONTACTS]; MAX_CONTACTS];
     if nc == 1 {
         let d = y[n(0)][n(0)];
-        if d.norm() == 0.0 || !d.is_finite() {
+        if d == ZERO || !d.is_finite() {
             return None;
         }
         inv[0][0] = d.inv();
     } else {
         let (a, b, c, d) = (y[n(0)][n(0)], y[n(0)][n(1)], y[n(1)][n(0)], y[n(1)][n(1)]);
         let det = a * d - b * c;
-        if det.norm() == 0.0 || !det.is_finite() {
+        if det == ZERO || !det.is_finite() {
             return None;
         }
         let r = det.inv();
