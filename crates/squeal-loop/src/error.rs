@@ -37,6 +37,12 @@ pub enum LoopError {
         #[from]
         source: track_mobility::TrackError,
     },
+    /// A run was stopped before all its cases were done ([`crate::Study::run_while`]).
+    #[error("cases: the run was stopped before its {cases} cases were done")]
+    Stopped {
+        /// The number of cases the run was to do.
+        cases: usize,
+    },
     /// A file could not be read.
     #[error("{path}: {source}")]
     Io {

@@ -7,9 +7,10 @@
 
 use crate::analysis::{CaseAnalysis, analyse};
 use crate::case_model::{CaseInput, CaseModel};
-use crate::error::{Result, invalid};
+use crate::error::{LoopError, Result, invalid};
 use crate::scenario::{Drawn, Range, Scenario};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 use track_mobility::{RailMobilityTable, TableParams};
 
 /// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
@@ -124,6 +125,22 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        self.run_while(cases, threads, &|| {
+            progress();
+            true
+        })
+    }
+
+    /// [`Study::run`] that can be stopped: `progress` is called after each case and returns
+    /// whether to go on. Once it has returned `false` no further case starts, the cases
+    /// under way finish, and the run ends with [`LoopError::Stopped`] (an interrupted
+    /// Monte Carlo has no summary: its cases would not be `0..cases`).
+    pub fn run_while(
+        &self,
+        cases: usize,
+        threads: Option<usize>,
+        progress: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Vec<CaseRecord>> {
         if let Some(t) = threads {
             Range::between(1.0, true, MAX_THREADS as f64, true, "(whole number)")
                 .check("threads", t as f64)?;
@@ -133,16 +150,26 @@ impl<'s> Study<'s> {
             .num_threads(threads.unwrap_or(0))
             .build()
             .map_err(|e| invalid("threads", e.to_string()))?;
-        let records: Vec<CaseRecord> = pool.install(|| {
+        let stop = AtomicBool::new(false);
+        let records: Option<Vec<CaseRecord>> = pool.install(|| {
             (0..cases)
                 .into_par_iter()
                 .map(|i| {
+                    if stop.load(Ordering::Relaxed) {
+                        return None;
+                    }
                     let r = self.run_case(i);
-                    progress();
-                    r
+                    if !progress() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                    Some(r)
                 })
                 .collect()
         });
+        let records = match records {
+            Some(r) if !stop.load(Ordering::Relaxed) => r,
+            _ => return Err(LoopError::Stopped { cases }),
+        };
         some_case_succeeded(&records)?;
         Ok(records)
     }
