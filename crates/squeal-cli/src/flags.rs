@@ -10,6 +10,15 @@ use squeal_loop::scenario::ranges::CASES;
 /// Case indices: 0-based, below the largest number of cases a scenario may run.
 pub const CASE_INDEX: Range = Range::between(0.0, true, CASES.hi, false, "(whole number)");
 
+/// Worker threads: 1 to [`MAX_THREADS`](squeal_loop::MAX_THREADS).
+pub const THREADS: Range = Range::between(
+    1.0,
+    true,
+    squeal_loop::MAX_THREADS as f64,
+    true,
+    "(whole number)",
+);
+
 /// Checks a whole-number flag against `range` (whose lower bound is not negative).
 pub fn whole(flag: &str, value: i64, range: &Range) -> Result<usize> {
     range.check(flag, value as f64)?;

@@ -5,16 +5,12 @@
 //! non-zero status and one line naming the field, the value and the allowed range.
 
 mod commands;
-mod figure_provenance;
-mod finite;
-mod flags;
-mod input;
-mod plots;
 mod progress;
-mod provenance;
-mod result_set;
-mod scenario_source;
 mod stdout;
+
+// The library half (shared with the Python package), under the names the commands use.
+use squeal_cli::one_line;
+use squeal_cli::{finite, flags, input, plots, provenance, result_set, scenario_source, sweep};
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -98,20 +94,4 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
-}
-
-/// One line: the chain of contexts, innermost last. A cause whose text the message before it
-/// already ends with (an error that shows its `#[source]` in its own message) is not repeated.
-fn one_line(e: &anyhow::Error) -> String {
-    let mut line = String::new();
-    for cause in e.chain() {
-        let text = cause.to_string();
-        if !line.ends_with(&text) {
-            if !line.is_empty() {
-                line.push_str(": ");
-            }
-            line.push_str(&text);
-        }
-    }
-    line.replace('\n', " ")
 }

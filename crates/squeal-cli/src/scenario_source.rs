@@ -34,11 +34,7 @@ impl Input {
     /// The output folder as a result set recording `source`'s provenance (an earlier set in
     /// it removed, a foreign folder refused unless --force).
     pub fn results(&self, source: &Source) -> Result<ResultSet> {
-        ResultSet::folder(
-            &self.out,
-            self.force,
-            source.record(MANIFEST_SCHEMA, serde_json::json!({}))?,
-        )
+        source.results(&self.out, self.force)
     }
 }
 
@@ -64,14 +60,7 @@ impl Draws {
 
     /// `--threads`, checked: 1 to [`MAX_THREADS`](squeal_loop::MAX_THREADS).
     pub fn threads(&self) -> Result<Option<usize>> {
-        let range = squeal_loop::scenario::Range::between(
-            1.0,
-            true,
-            squeal_loop::MAX_THREADS as f64,
-            true,
-            "(whole number)",
-        );
-        crate::flags::whole_opt("--threads", self.threads, &range)
+        crate::flags::whole_opt("--threads", self.threads, &crate::flags::THREADS)
     }
 }
 
@@ -99,6 +88,16 @@ impl Source {
         )
     }
 
+    /// The folder `out` as a result set recording this provenance (an earlier set in it
+    /// removed, a folder holding other files refused unless `force`).
+    pub fn results(&self, out: &Path, force: bool) -> Result<ResultSet> {
+        ResultSet::folder(
+            out,
+            force,
+            self.record(MANIFEST_SCHEMA, serde_json::json!({}))?,
+        )
+    }
+
     /// A result record of an untyped format: the [`Self::provenance`] fields, then those
     /// of `body` (a JSON object).
     pub fn record(&self, schema: &str, body: serde_json::Value) -> Result<serde_json::Value> {
@@ -118,37 +117,52 @@ const BUILT_IN_WHEEL: &str = include_str!("../../../fixtures/curve18m/wheel.json
 /// Loads `path` (standard input for `-`, the built-in scenario for `None`) and applies the
 /// command-line overrides.
 pub fn load(path: Option<&str>, seed: Option<u64>, cases: Option<usize>) -> Result<Source> {
-    let (mut file, text, origin, base) = match path {
+    match path {
         Some(p) => {
             let base = match p {
-                "-" => Path::new(".").to_path_buf(),
-                _ => Path::new(p)
-                    .parent()
-                    .unwrap_or(Path::new("."))
-                    .to_path_buf(),
+                "-" => Path::new("."),
+                _ => Path::new(p).parent().unwrap_or(Path::new(".")),
             };
-            let text = input::read_text(p)?;
-            (ScenarioFile::from_json(&text)?, text, p.to_owned(), base)
+            from_text(input::read_text(p)?, p.to_owned(), base, seed, cases)
         }
         None => {
             let mut file = ScenarioFile::from_json(BUILT_IN)?;
             file.wheel.modal_model = ModalModelSpec::Inline(serde_json::from_str(BUILT_IN_WHEEL)?);
             let origin = "built-in: fixtures/curve18m/inner.json with wheel.json".to_owned();
-            (
-                file,
-                format!("{BUILT_IN}{BUILT_IN_WHEEL}"),
-                origin,
-                Path::new(".").to_path_buf(),
-            )
+            let text = format!("{BUILT_IN}{BUILT_IN_WHEEL}");
+            resolve(file, text, origin, Path::new("."), seed, cases)
         }
-    };
+    }
+}
+
+/// A scenario from its JSON `text`: `origin` is what the results record as its file, `base`
+/// the folder its relative paths (e.g. the wheel model) are read from.
+pub fn from_text(
+    text: String,
+    origin: String,
+    base: &Path,
+    seed: Option<u64>,
+    cases: Option<usize>,
+) -> Result<Source> {
+    let file = ScenarioFile::from_json(&text)?;
+    resolve(file, text, origin, base, seed, cases)
+}
+
+fn resolve(
+    mut file: ScenarioFile,
+    text: String,
+    origin: String,
+    base: &Path,
+    seed: Option<u64>,
+    cases: Option<usize>,
+) -> Result<Source> {
     if let Some(s) = seed {
         file.seed = s;
     }
     if let Some(c) = cases {
         file.cases = c;
     }
-    let scenario = Scenario::from_file(file, &base)?;
+    let scenario = Scenario::from_file(file, base)?;
     Ok(Source {
         scenario,
         text,

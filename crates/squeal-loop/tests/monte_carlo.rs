@@ -93,11 +93,17 @@ fn a_run_told_to_stop_starts_no_further_case_and_is_an_error() {
             n.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1 < 3
         })
         .unwrap_err();
-    assert!(matches!(e, squeal_loop::LoopError::Stopped { cases: 40 }), "{e}");
+    assert!(
+        matches!(e, squeal_loop::LoopError::Stopped { cases: 40 }),
+        "{e}"
+    );
     assert_eq!(n.into_inner(), 3);
     // A callback that never says stop gives the records of `run`.
     let all = study.run_while(7, Some(2), &|| true).unwrap();
-    assert_eq!(unstable(&all), unstable(&study.run(7, Some(2), &|| {}).unwrap()));
+    assert_eq!(
+        unstable(&all),
+        unstable(&study.run(7, Some(2), &|| {}).unwrap())
+    );
 }
 
 /// An edit of a scenario that must make it invalid.

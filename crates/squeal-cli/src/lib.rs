@@ -1,0 +1,39 @@
+//! The library half of `squeal`: what the program and the Python package (`squeal-py`) both
+//! need, so that a result set written from Python is the one the command line writes.
+//!
+//! - [`scenario_source`]: where a scenario comes from (a file, text, the built-in 18 m
+//!   curve), with the provenance every result records;
+//! - [`sweep`]: the Monte Carlo of a scenario and its result files (`summary.json`,
+//!   `unstable.csv`, `cases.csv`, figures);
+//! - [`result_set`]: files that land whole, with their `manifest.json`;
+//! - [`plots`]: the figure inputs handed to `squeal-figures`.
+//!
+//! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
+//! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
+//! [`squeal_loop::LoopError`], with the JSON path of the offending value).
+
+pub mod figure_provenance;
+pub mod finite;
+pub mod flags;
+pub mod input;
+pub mod plots;
+pub mod provenance;
+pub mod result_set;
+pub mod scenario_source;
+pub mod sweep;
+
+/// An error on one line (how the program prints it): the chain of contexts, innermost last. A cause whose text the message before it
+/// already ends with (an error that shows its `#[source]` in its own message) is not repeated.
+pub fn one_line(e: &anyhow::Error) -> String {
+    let mut line = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !line.ends_with(&text) {
+            if !line.is_empty() {
+                line.push_str(": ");
+            }
+            line.push_str(&text);
+        }
+    }
+    line.replace('\n', " ")
+}

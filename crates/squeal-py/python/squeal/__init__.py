@@ -1,0 +1,296 @@
+"""squeal: railway curve squeal prediction with one or two wheel/rail contacts.
+
+The Python face of the squeal toolkit. Everything is computed by the same Rust code as the
+``squeal`` command line; a sweep's :meth:`SweepResult.save` writes the files ``squeal sweep``
+writes. Scenario files, fields and units are those of ``docs/design.md``;
+``docs/python.md`` has a worked example.
+
+>>> import squeal
+>>> result = squeal.sweep(squeal.Scenario(), cases=4, seed=1)   # doctest: +SKIP
+>>> result.cases_with_squeal, result.unstable["frequency_hz"]   # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from typing import Any, Callable, Iterable, Optional, Union
+
+import numpy as np
+
+from . import _squeal
+from ._squeal import ScenarioError
+
+__all__ = ["Scenario", "ScenarioError", "SweepResult", "Record", "sweep", "__version__"]
+__version__: str = _squeal.__version__
+
+
+class Scenario:
+    """A scenario, read and checked.
+
+    ``Scenario()`` is the built-in scenario (the paper's 18 m curve, inner leading wheel);
+    ``Scenario(path)`` reads a scenario file (relative paths inside it are read from its
+    folder); ``Scenario(dict)`` takes the file's content as a dictionary (relative paths are
+    read from ``base``, by default the current folder).
+
+    Unknown keys and malformed values raise :class:`ScenarioError` at once; the ranges of
+    every value are checked by :meth:`validate` and by every run.
+    """
+
+    def __init__(
+        self,
+        source: Union[None, str, "os.PathLike[str]", dict] = None,
+        *,
+        base: Union[str, "os.PathLike[str]"] = ".",
+    ) -> None:
+        if source is None:
+            self._native = _squeal.Scenario.built_in()
+        elif isinstance(source, dict):
+            self._native = _squeal.Scenario.from_json(
+                json.dumps(source), "python: dict", os.fspath(base)
+            )
+        else:
+            self._native = _squeal.Scenario.from_file(os.fspath(source))
+
+    @classmethod
+    def from_file(cls, path: Union[str, "os.PathLike[str]"]) -> "Scenario":
+        """Reads a scenario file."""
+        return cls(path)
+
+    @classmethod
+    def from_dict(
+        cls, content: dict, *, base: Union[str, "os.PathLike[str]"] = "."
+    ) -> "Scenario":
+        """A scenario from the content of a scenario file."""
+        return cls(content, base=base)
+
+    def validate(self) -> None:
+        """Checks what ``squeal validate`` checks (every range, the models, the nominal
+        case's linearisation); raises :class:`ScenarioError` naming the JSON path."""
+        self._native.validate()
+
+    def to_dict(self) -> dict:
+        """The scenario file's content, every default filled in (``Scenario(s.to_dict())``
+        is the same scenario)."""
+        return json.loads(self._native.to_json())
+
+    @property
+    def name(self) -> str:
+        """The scenario's name."""
+        return self._native.name
+
+    @property
+    def cases(self) -> int:
+        """Number of cases of its Monte Carlo."""
+        return self._native.cases
+
+    @property
+    def seed(self) -> int:
+        """Its seed."""
+        return self._native.seed
+
+    @property
+    def origin(self) -> str:
+        """The file it was read from, as results record it."""
+        return self._native.origin
+
+    def __repr__(self) -> str:
+        return repr(self._native)
+
+
+class Record:
+    """A JSON object of a result file as attributes (``summary.cases_with_squeal``).
+
+    Nested objects are :class:`Record` too, lists stay lists; :meth:`to_dict` gives the JSON
+    back. Every field the Rust type serialises is there, also fields newer than this page.
+    """
+
+    __slots__ = ("_fields",)
+
+    def __init__(self, fields: dict) -> None:
+        object.__setattr__(self, "_fields", fields)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return _wrap(self._fields[name])
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("result records are read-only")
+
+    def __getitem__(self, name: str) -> Any:
+        return _wrap(self._fields[name])
+
+    def __dir__(self) -> Iterable[str]:
+        return list(self._fields)
+
+    def keys(self) -> Iterable[str]:
+        """The field names, in file order."""
+        return self._fields.keys()
+
+    def to_dict(self) -> dict:
+        """The JSON object (a copy)."""
+        return json.loads(json.dumps(self._fields))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Record) and self._fields == other._fields
+
+    def __repr__(self) -> str:
+        return "Record(" + ", ".join(f"{k}=..." for k in self._fields) + ")"
+
+
+def _wrap(value: Any) -> Any:
+    if isinstance(value, dict):
+        return Record(value)
+    if isinstance(value, list):
+        return [_wrap(v) for v in value]
+    return value
+
+
+# Column types of the result CSV files; a column not named here is a float64 (an empty
+# field is NaN). Whole-number columns that may be empty read -1 there.
+_INT_COLUMNS = {"case": np.int64, "sense": np.int8}
+_OPTIONAL_INT_COLUMNS = {"mode_index", "unstable_frequencies"}
+_TEXT_COLUMNS = {"dropped_contacts", "error"}
+
+
+def _structured(text: str) -> np.ndarray:
+    """A result CSV file as a NumPy structured array, one field per column.
+
+    Rust writes every float as the shortest text that reads back as the same number, so the
+    array holds exactly the numbers of the file.
+    """
+    rows = list(csv.reader(io.StringIO(text)))
+    header, body = rows[0], rows[1:]
+    columns = list(zip(*body)) if body else [() for _ in header]
+    fields, values = [], []
+    for name, col in zip(header, columns):
+        if name in _INT_COLUMNS:
+            dtype, data = _INT_COLUMNS[name], [int(v) for v in col]
+        elif name in _OPTIONAL_INT_COLUMNS:
+            dtype, data = np.int64, [int(v) if v else -1 for v in col]
+        elif name in _TEXT_COLUMNS:
+            width = max([len(v) for v in col] + [1])
+            dtype, data = f"U{width}", list(col)
+        else:
+            dtype, data = np.float64, [float(v) if v else np.nan for v in col]
+        fields.append((name, dtype))
+        values.append(data)
+    out = np.empty(len(body), dtype=fields)
+    for (name, _), data in zip(fields, values):
+        out[name] = data
+    return out
+
+
+class SweepResult:
+    """The result of :func:`sweep`.
+
+    Every field of ``summary.json`` is an attribute (``result.cases_with_squeal``,
+    ``result.occurrence_by_mode[0].fraction``; nested objects are :class:`Record`);
+    ``summary`` is the whole record. ``unstable`` and ``cases`` are the columns of
+    ``unstable.csv`` and ``cases.csv`` as NumPy structured arrays.
+    """
+
+    def __init__(self, native: Any) -> None:
+        self._native = native
+        self.summary = Record(json.loads(native.summary_json()))
+        self.unstable = _structured(native.unstable_csv())
+        self.cases = _structured(native.cases_csv())
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self.summary, name)
+
+    def __dir__(self) -> Iterable[str]:
+        return sorted(set(super().__dir__()) | set(self.summary.keys()))
+
+    def save(
+        self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False, figures: bool = True
+    ) -> None:
+        """Writes the files of ``squeal sweep --out dir`` (same code, same files):
+        ``summary.json``, ``unstable.csv``, ``cases.csv``, the figures (unless
+        ``figures=False``) and ``manifest.json``. An earlier result set in ``dir`` is
+        replaced; a folder holding other files is refused unless ``force``."""
+        self._native.save(os.fspath(dir), force, figures)
+
+    def to_pandas(self) -> "tuple[Any, Any]":
+        """``(unstable, cases)`` as pandas DataFrames (needs pandas)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.unstable), pd.DataFrame(self.cases)
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return (
+            f"SweepResult({s.scenario!r}: {s.cases} cases, {s.cases_with_squeal} with "
+            f"possible squeal, {len(self.unstable)} unstable frequencies)"
+        )
+
+
+ProgressArg = Union[None, bool, Callable[[int, int], Any]]
+
+
+def _progress(progress: ProgressArg) -> "tuple[Optional[Callable[[int, int], Any]], Callable[[], None]]":
+    """The callback for ``progress`` and what closes it: a callable as given; ``True`` a
+    tqdm bar when tqdm is installed (else nothing); ``None``/``False`` nothing."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if progress is True:
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            return None, lambda: None
+        bar = None
+
+        def update(done: int, total: int) -> None:
+            nonlocal bar
+            if bar is None:
+                bar = tqdm(total=total, unit="case")
+            bar.update(done - bar.n)
+
+        return update, lambda: bar.close() if bar is not None else None
+    if callable(progress):
+        return progress, lambda: None
+    raise TypeError("progress must be None, a bool or a callable(done, total)")
+
+
+def sweep(
+    scenario: Optional[Scenario] = None,
+    *,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    tones: Iterable[float] = (),
+    tone_tolerance: float = 0.05,
+    progress: ProgressArg = None,
+) -> SweepResult:
+    """The Monte Carlo of ``scenario`` (default: the built-in 18 m curve), as ``squeal sweep``.
+
+    ``cases`` and ``seed`` override the scenario's; ``threads`` (1 to 256, default all
+    cores) does not change the results. ``tones`` (Hz) adds the fraction of cases squealing
+    within ``tone_tolerance`` of each. ``progress`` is a callable ``progress(done, total)``
+    (called on this thread), or ``True`` for a tqdm bar when tqdm is installed.
+
+    The GIL is released while the cases run, so other Python threads go on; Ctrl-C (or an
+    exception raised by ``progress``) stops the run after the cases under way and raises.
+    """
+    if scenario is None:
+        scenario = Scenario()
+    callback, close = _progress(progress)
+    try:
+        native = _squeal.sweep(
+            scenario._native,
+            cases=cases,
+            seed=seed,
+            threads=threads,
+            tones=list(tones),
+            tone_tolerance=tone_tolerance,
+            progress=callback,
+        )
+    finally:
+        close()
+    return SweepResult(native)

@@ -1,0 +1,31 @@
+//! `squeal._squeal`: the native half of the `squeal` Python package (PyO3, one abi3 wheel
+//! for CPython 3.9 and later).
+//!
+//! It computes nothing of its own: scenarios are read by `squeal_loop::scenario` through
+//! `squeal_cli::scenario_source`, sweeps run and their files are written by
+//! `squeal_cli::sweep`, the code behind `squeal sweep`, so that `SweepResult.save(dir)`
+//! writes the files the command line writes. The Python half (`python/squeal/__init__.py`)
+//! turns the JSON and CSV text handed over here into attributes and NumPy arrays.
+//!
+//! While a sweep runs the GIL is released: the cases run on a worker thread (and its rayon
+//! pool) while the calling thread wakes every [`sweep::POLL`] to report progress and to check
+//! for signals (Ctrl-C raises `KeyboardInterrupt` after the cases under way have finished).
+//! Scenario errors raise `squeal.ScenarioError`, a `ValueError` carrying the JSON path of the
+//! offending value and its allowed range ([`errors`]).
+
+mod errors;
+mod scenario;
+mod sweep;
+
+use pyo3::prelude::*;
+
+/// The native module: `Scenario`, `SweepResult`, `sweep` and `ScenarioError`.
+#[pymodule]
+fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
+    m.add("__version__", squeal_cli::provenance::VERSION)?;
+    m.add_class::<scenario::Scenario>()?;
+    m.add_class::<sweep::SweepResult>()?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    Ok(())
+}
