@@ -1,7 +1,10 @@
 //! `cargo xtask regen-fixtures` rebuilds every generated file under `fixtures/`;
-//! `cargo xtask verify-fixtures` checks that the committed files match what the code makes.
+//! `cargo xtask verify-fixtures` checks that the committed files match what the code makes;
+//! `cargo xtask test` runs the Rust tests and the Python package's suite (the README's test
+//! command).
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
+mod python_suite;
 mod rail_sections;
 mod sweep_reference;
 mod wheel_fixture;
@@ -20,7 +23,8 @@ fn main() -> anyhow::Result<()> {
             wheel_fixture::verify(&root())?;
             sweep_reference::verify(&root())
         }
-        _ => anyhow::bail!("usage: cargo xtask <regen-fixtures|verify-fixtures>"),
+        "test" => python_suite::run(&root()),
+        _ => anyhow::bail!("usage: cargo xtask <test|regen-fixtures|verify-fixtures>"),
     }
 }
 

@@ -1,0 +1,94 @@
+"""Type stubs of the squeal package (see docs/python.md)."""
+
+import os
+from typing import Any, Callable, Iterable, Optional, Union
+
+import numpy as np
+
+__version__: str
+
+PathLike = Union[str, "os.PathLike[str]"]
+ProgressArg = Union[None, bool, Callable[[int, int], Any]]
+
+class ScenarioError(ValueError):
+    """A scenario value or argument outside what squeal accepts."""
+
+    path: str
+    """JSON path of the offending value (``contacts[1].normal_force_kn``) or the keyword
+    argument (``tone_tolerance``)."""
+    message: str
+    """What is wrong (the text after the path)."""
+    allowed: Optional[str]
+    """The allowed range as the command line prints it (``[0, 500] kN``), or None."""
+
+class Scenario:
+    """A scenario: ``Scenario()`` built-in 18 m curve, ``Scenario(path)``, ``Scenario(dict)``."""
+
+    def __init__(
+        self, source: Union[None, PathLike, dict] = None, *, base: PathLike = "."
+    ) -> None: ...
+    @classmethod
+    def from_file(cls, path: PathLike) -> "Scenario": ...
+    @classmethod
+    def from_dict(cls, content: dict, *, base: PathLike = ".") -> "Scenario": ...
+    def validate(self) -> None: ...
+    def to_dict(self) -> dict: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def cases(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def origin(self) -> str: ...
+
+class Record:
+    """A JSON object of a result file, its fields as attributes."""
+
+    def __init__(self, fields: dict) -> None: ...
+    def __getattr__(self, name: str) -> Any: ...
+    def __getitem__(self, name: str) -> Any: ...
+    def keys(self) -> Iterable[str]: ...
+    def to_dict(self) -> dict: ...
+
+class SweepResult:
+    """The result of :func:`sweep`: the fields of summary.json as attributes, the arrays of
+    unstable.csv and cases.csv, and :meth:`save`."""
+
+    summary: Record
+    """summary.json (``squeal-sweep-summary/1``)."""
+    unstable: np.ndarray
+    """unstable.csv: fields case (int64), frequency_hz, re_lambda (float64), sense (int8),
+    mode_index (int64, -1 when none), mode_hz, mode_share, growth_rate_per_s,
+    pole_frequency_hz (float64, NaN when none)."""
+    cases: np.ndarray
+    """cases.csv: case (int64), one float64 field per drawn value (named by its JSON path),
+    dropped_contacts (str), unstable_frequencies (int64, -1 for a failed case), error (str).
+    The number of cases is ``summary.cases``."""
+    # The summary.json fields most used (every field is an attribute; see docs/design.md).
+    schema: str
+    scenario: str
+    scenario_file: str
+    scenario_sha256: str
+    version: str
+    seed: int
+    cases_with_squeal: int
+    cases_failed: int
+    occurrence: list
+    occurrence_by_mode: list
+    tones: Optional[Record]
+    elapsed_s: float
+    def __getattr__(self, name: str) -> Any: ...
+    def save(self, dir: PathLike, *, force: bool = False, figures: bool = True) -> None: ...
+    def to_pandas(self) -> "tuple[Any, Any]": ...
+
+def sweep(
+    scenario: Optional[Scenario] = None,
+    *,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    tones: Iterable[float] = (),
+    tone_tolerance: float = 0.05,
+    progress: ProgressArg = None,
+) -> SweepResult: ...

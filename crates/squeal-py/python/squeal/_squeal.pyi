@@ -1,0 +1,40 @@
+"""The native half of squeal (PyO3); use the ``squeal`` package, not this module."""
+
+from typing import Any, Callable, Optional
+
+__version__: str
+
+class ScenarioError(ValueError):
+    path: str
+    message: str
+    allowed: Optional[str]
+
+class Scenario:
+    @staticmethod
+    def built_in() -> "Scenario": ...
+    @staticmethod
+    def from_file(path: str) -> "Scenario": ...
+    @staticmethod
+    def from_json(text: str, origin: str, base: str) -> "Scenario": ...
+    def validate(self) -> None: ...
+    def to_json(self) -> str: ...
+    name: str
+    cases: int
+    seed: int
+    origin: str
+
+class SweepResult:
+    def summary_json(self) -> str: ...
+    def unstable_csv(self) -> str: ...
+    def cases_csv(self) -> str: ...
+    def save(self, dir: str, force: bool = False, figures: bool = True) -> None: ...
+
+def sweep(
+    scenario: Scenario,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    tones: list = ...,
+    tone_tolerance: float = 0.05,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> SweepResult: ...
