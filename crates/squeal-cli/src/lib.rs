@@ -6,16 +6,20 @@
 //! - [`sweep`]: the Monte Carlo of a scenario and its result files (`summary.json`,
 //!   `unstable.csv`, `cases.csv`, figures);
 //! - [`result_set`]: files that land whole, with their `manifest.json`;
-//! - [`plots`]: the figure inputs handed to `squeal-figures`.
+//! - [`plots`]: the figure inputs handed to `squeal-figures`;
+//! - [`creep`]: one contact's record (`squeal creep`);
+//! - [`mobility`]: the nominal case's mobilities (`squeal mobility`).
 //!
 //! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
 //! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
 //! [`squeal_loop::LoopError`], with the JSON path of the offending value).
 
+pub mod creep;
 pub mod figure_provenance;
 pub mod finite;
 pub mod flags;
 pub mod input;
+pub mod mobility;
 pub mod plots;
 pub mod provenance;
 pub mod result_set;

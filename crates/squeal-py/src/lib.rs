@@ -13,13 +13,16 @@
 //! Scenario errors raise `squeal.ScenarioError`, a `ValueError` carrying the JSON path of the
 //! offending value and its allowed range ([`errors`]).
 
+mod creep;
 mod errors;
+mod mobility;
 mod scenario;
 mod sweep;
 
 use pyo3::prelude::*;
 
-/// The native module: `Scenario`, `SweepResult`, `sweep` and `ScenarioError`.
+/// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility` and
+/// `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
@@ -27,5 +30,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scenario::Scenario>()?;
     m.add_class::<sweep::SweepResult>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(creep::creep, m)?)?;
+    m.add_function(wrap_pyfunction!(mobility::mobility, m)?)?;
     Ok(())
 }

@@ -1,15 +1,13 @@
 //! `squeal mobility [SCENARIO] --out DIR`: wheel, rail, contact and total mobilities of the
 //! nominal case (every distribution at its mean) against frequency.
 
-use crate::{plots, progress, scenario_source, stdout};
+use crate::{mobility, plots, progress, scenario_source, stdout};
 use anyhow::Result;
 use num_complex::Complex64 as C;
 use serde::Serialize;
-use squeal_frames::{LOOP_DOF_NAMES, POINT_DOF_NAMES};
-use squeal_loop::scenario::Range;
+use squeal_frames::POINT_DOF_NAMES;
 use squeal_loop::{Provenance, Study};
 use std::fmt::Write as _;
-use wheel_modal::PointMobility;
 
 /// Arguments of `squeal mobility`.
 #[derive(clap::Args)]
@@ -26,70 +24,47 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     let (source, mut set) = args.input.open(None, None)?;
     let scenario = &source.scenario;
-    let points = crate::flags::whole(
-        "--points",
-        args.points,
-        &Range::between(2.0, true, 100_000.0, true, "(whole number)"),
-    )?;
+    let points = crate::flags::whole("--points", args.points, &mobility::POINTS)?;
     let study = Study::new(scenario)?;
-    let (input, _) = scenario.nominal()?;
-    let model = study.model(&input)?;
-    let wheel_ref = PointMobility::new(&scenario.wheel);
     let band = scenario.file.frequency_hz;
     let grid = squeal_loop::frequency_grid(band.min, band.max, points, scenario.wheel.modes());
-    let dofs = 4 * model.active().len();
-    let names: Vec<&str> = model
-        .active()
-        .iter()
-        .flat_map(|a| LOOP_DOF_NAMES[4 * a.index..4 * a.index + 4].iter().copied())
-        .collect();
-
-    let mut text = String::from("frequency_hz,part,row,col,re,im\n");
     let bar = progress::bar(grid.len() as u64, "frequencies");
-    let (mut wheels, mut rails, mut rail_refs) = (Vec::new(), Vec::new(), Vec::new());
-    for &f in &grid {
-        let w = 2.0 * std::f64::consts::PI * f;
-        let parts = model.mobility_parts(w)?;
-        let total = squeal_loop::total_mobility(&parts);
-        let [wheel, rail, contact] = parts;
-        wheels.push(wheel);
-        rails.push(rail);
-        for (part, m) in [
-            ("wheel", &wheel),
-            ("rail", &rail),
-            ("contact", &contact),
-            ("total", &total),
+    let m = mobility::nominal(scenario, &study, &grid, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let names = &m.dofs;
+    let dofs = names.len();
+    let zero = [[C::new(0.0, 0.0); 6]; 6];
+    let mut text = String::from("frequency_hz,part,row,col,re,im\n");
+    for (k, &f) in grid.iter().enumerate() {
+        for (part, y) in [
+            ("wheel", &m.wheel[k]),
+            ("rail", &m.rail[k]),
+            ("contact", &m.contact[k]),
+            ("total", &m.total[k]),
         ] {
             for i in 0..dofs {
                 for j in 0..dofs {
                     let _ = writeln!(
                         text,
                         "{f},{part},{},{},{},{}",
-                        names[i], names[j], m[i][j].re, m[i][j].im
+                        names[i], names[j], y[i][j].re, y[i][j].im
                     );
                 }
             }
         }
-        let wr = wheel_ref.at(w)?;
-        let rr = match study.rail() {
-            Some(t) => t.eval(w)?,
-            None => [[C::new(0.0, 0.0); 6]; 6],
-        };
-        rail_refs.push(rr);
-        for (part, m) in [("wheel_ref", &wr), ("rail_ref", &rr)] {
+        let rr = m.rail_ref.as_ref().map_or(&zero, |r| &r[k]);
+        for (part, y) in [("wheel_ref", &m.wheel_ref[k]), ("rail_ref", rr)] {
             for i in 0..6 {
                 for j in 0..6 {
                     let _ = writeln!(
                         text,
                         "{f},{part},{},{},{},{}",
-                        POINT_DOF_NAMES[i], POINT_DOF_NAMES[j], m[i][j].re, m[i][j].im
+                        POINT_DOF_NAMES[i], POINT_DOF_NAMES[j], y[i][j].re, y[i][j].im
                     );
                 }
             }
         }
-        bar.inc(1);
     }
-    bar.finish_and_clear();
     set.write_csv("mobility.csv", &text)?;
     // Provenance beside the CSV (a comment line would break CSV readers).
     let meta = MobilityRecord {
@@ -106,12 +81,18 @@ pub fn run(args: &Args) -> Result<()> {
             rail_ref: "rail at its reference point, same axes",
         },
         units: "m/(N s) between forces and velocities, 1/(N s) between a force and a rotation rate or a moment and a velocity, rad/(N m s) between moments and rotation rates",
-        dofs: &names,
+        dofs: names,
         frequencies: grid.len(),
     };
     set.write_json("mobility.json", &meta)?;
-    let rail_ref = study.rail().map(|_| rail_refs.as_slice());
-    plots::mobility(&mut set, &grid, &names, &wheels, &rails, rail_ref)?;
+    plots::mobility(
+        &mut set,
+        &grid,
+        names,
+        &m.wheel,
+        &m.rail,
+        m.rail_ref.as_deref(),
+    )?;
     set.finish()?;
     stdout::note!(
         "{} frequencies, {dofs} contact DOFs; written {} and figures",

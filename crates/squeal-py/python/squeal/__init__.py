@@ -23,7 +23,17 @@ import numpy as np
 from . import _squeal
 from ._squeal import ScenarioError
 
-__all__ = ["Scenario", "ScenarioError", "SweepResult", "Record", "sweep", "__version__"]
+__all__ = [
+    "Mobility",
+    "Record",
+    "Scenario",
+    "ScenarioError",
+    "SweepResult",
+    "__version__",
+    "creep",
+    "mobility",
+    "sweep",
+]
 __version__: str = _squeal.__version__
 
 
@@ -294,3 +304,69 @@ def sweep(
     finally:
         close()
     return SweepResult(native)
+
+
+def creep(contact: Union[dict, str, "os.PathLike[str]"]) -> Record:
+    """One contact, as ``squeal creep``: Hertz, the FASTSIM force and the linearised law.
+
+    ``contact`` is a ``squeal creep`` input (``docs/creep.md``, ``fixtures/creep/``): its
+    content as a dictionary, or its file; the result is the ``squeal-creep-result/1``
+    record the command prints (``semi_axes_m``, ``force_on_wheel.y_n``, ``k_matrix``, ...;
+    ``input_sha256`` is the hash of the file, or of the dictionary's JSON text). Raises
+    :class:`ScenarioError` for a value out of range.
+    """
+    if isinstance(contact, dict):
+        text = json.dumps(contact)
+    else:
+        with open(os.fspath(contact), encoding="utf-8") as f:
+            text = f.read()
+    return Record(json.loads(_squeal.creep(text)))
+
+
+def _complex(data: bytes, n: int, m: int) -> np.ndarray:
+    return np.frombuffer(data, dtype="<f8").view(np.complex128).reshape(-1, n, m).copy()
+
+
+class Mobility:
+    """The mobilities of a scenario's nominal case, as ``squeal mobility`` writes them.
+
+    ``frequency_hz`` (shape ``(f,)``); ``dofs``, the loop DOFs of the loaded contacts in
+    matrix order (``x1 y1 z1 s1 x2 y2 z2 s2``: longitudinal, lateral, normal, spin of
+    contact 1, then contact 2; ``docs/design.md``, "Frames, DOFs and signs");
+    ``wheel``, ``rail``, ``contact``, ``total``: complex arrays of shape
+    ``(f, len(dofs), len(dofs))`` in contact frames (m/(N s), 1/(N s), rad/(N m s));
+    ``point_dofs`` (``ux uy uz rx ry rz``) with ``wheel_ref`` (the wheel at point 0) and
+    ``rail_ref`` (the rail at its reference point; None on a rigid track) of shape
+    ``(f, 6, 6)``.
+    """
+
+    point_dofs = ["ux", "uy", "uz", "rx", "ry", "rz"]
+
+    def __init__(self, native: dict) -> None:
+        self.frequency_hz = np.asarray(native["frequency_hz"], dtype=np.float64)
+        self.dofs = list(native["dofs"])
+        n = len(self.dofs)
+        for part in ("wheel", "rail", "contact", "total"):
+            setattr(self, part, _complex(native[part], n, n))
+        self.wheel_ref = _complex(native["wheel_ref"], 6, 6)
+        rail_ref = native["rail_ref"]
+        self.rail_ref = None if rail_ref is None else _complex(rail_ref, 6, 6)
+
+    def __repr__(self) -> str:
+        return f"Mobility({len(self.frequency_hz)} frequencies, dofs={self.dofs})"
+
+
+def mobility(
+    scenario: Optional[Scenario] = None,
+    frequencies: Optional[Iterable[float]] = None,
+    *,
+    points: int = 400,
+) -> Mobility:
+    """Wheel, rail, contact and total mobilities of the nominal case (every distribution at
+    its mean), as ``squeal mobility``: at ``frequencies`` (Hz), or on the command line's
+    grid of ``points`` logarithmic frequencies over the scenario's range plus every wheel
+    mode's half-power band."""
+    if scenario is None:
+        scenario = Scenario()
+    freqs = None if frequencies is None else [float(f) for f in np.atleast_1d(frequencies)]
+    return Mobility(_squeal.mobility(scenario._native, freqs, points))

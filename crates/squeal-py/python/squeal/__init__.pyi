@@ -92,3 +92,36 @@ def sweep(
     tone_tolerance: float = 0.05,
     progress: ProgressArg = None,
 ) -> SweepResult: ...
+
+def creep(contact: Union[dict, PathLike]) -> Record:
+    """One contact (``squeal creep``): the ``squeal-creep-result/1`` record."""
+    ...
+
+class Mobility:
+    """The nominal case's mobilities (``squeal mobility``)."""
+
+    frequency_hz: np.ndarray
+    """Shape (f,), Hz."""
+    dofs: list
+    """Loop DOFs of the loaded contacts in matrix order: x1 y1 z1 s1 x2 y2 z2 s2."""
+    point_dofs: list
+    """ux uy uz rx ry rz (of wheel_ref and rail_ref)."""
+    wheel: np.ndarray
+    """complex128, (f, n, n): the wheel at the contacts, contact frames."""
+    rail: np.ndarray
+    """complex128, (f, n, n): the rail at the contacts, contact frames."""
+    contact: np.ndarray
+    """complex128, (f, n, n): the Hertz springs, i w / k_H on the normal DOFs."""
+    total: np.ndarray
+    """complex128, (f, n, n): wheel + rail + contact (Eq. 3.1)."""
+    wheel_ref: np.ndarray
+    """complex128, (f, 6, 6): the wheel at point 0, wheel frame."""
+    rail_ref: Optional[np.ndarray]
+    """complex128, (f, 6, 6): the rail at its reference point; None on a rigid track."""
+
+def mobility(
+    scenario: Optional[Scenario] = None,
+    frequencies: Optional[Iterable[float]] = None,
+    *,
+    points: int = 400,
+) -> Mobility: ...
