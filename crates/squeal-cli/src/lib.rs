@@ -8,7 +8,8 @@
 //! - [`result_set`]: files that land whole, with their `manifest.json`;
 //! - [`plots`]: the figure inputs handed to `squeal-figures`;
 //! - [`creep`]: one contact's record (`squeal creep`);
-//! - [`mobility`]: the nominal case's mobilities (`squeal mobility`).
+//! - [`mobility`]: the nominal case's mobilities (`squeal mobility`);
+//! - [`loci`]: the eigenvalue loci of one case (`squeal loci`).
 //!
 //! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
 //! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
@@ -19,6 +20,7 @@ pub mod figure_provenance;
 pub mod finite;
 pub mod flags;
 pub mod input;
+pub mod loci;
 pub mod mobility;
 pub mod plots;
 pub mod provenance;

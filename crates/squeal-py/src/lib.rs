@@ -15,13 +15,14 @@
 
 mod creep;
 mod errors;
+mod loci;
 mod mobility;
 mod scenario;
 mod sweep;
 
 use pyo3::prelude::*;
 
-/// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility` and
+/// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci` and
 /// `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -32,5 +33,6 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(creep::creep, m)?)?;
     m.add_function(wrap_pyfunction!(mobility::mobility, m)?)?;
+    m.add_function(wrap_pyfunction!(loci::loci, m)?)?;
     Ok(())
 }

@@ -1,16 +1,11 @@
 //! `squeal loci [SCENARIO] --case N --out DIR`: the eigenvalue loci of one case's open loop,
 //! the analyst's view of an instability (a locus crossing the real axis beyond +1).
 
-use crate::{plots, progress, scenario_source, stdout};
+use crate::{loci, plots, progress, scenario_source, stdout};
 use anyhow::Result;
 use serde::Serialize;
-use squeal_loop::scenario::Range;
-use squeal_loop::{Provenance, Study, analyse, loci};
+use squeal_loop::Provenance;
 use std::fmt::Write as _;
-
-/// Most grid frequencies: 200 000 samples of six eigenvalues are ~20 MB in memory and
-/// ~10 MB of CSV, the eigenvalues at 1 µs each a fraction of a second.
-const MAX_POINTS: usize = 200_000;
 
 /// Arguments of `squeal loci`.
 #[derive(clap::Args)]
@@ -37,55 +32,12 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     let (source, mut set) = args.input.open(None, None)?;
     let s = &source.scenario;
-    let (lo, hi) = (
-        args.min_hz.unwrap_or(s.file.frequency_hz.min),
-        args.max_hz.unwrap_or(s.file.frequency_hz.max),
-    );
-    let f = s.file.frequency_hz;
-    Range::between(
-        f.min,
-        true,
-        f.max,
-        false,
-        "Hz (the scenario's frequency_hz)",
-    )
-    .check("--min-hz", lo)?;
-    Range::between(
-        lo,
-        false,
-        f.max,
-        true,
-        "Hz (above --min-hz, within the scenario's frequency_hz)",
-    )
-    .check("--max-hz", hi)?;
-    let points = crate::flags::whole(
-        "--points",
-        args.points,
-        &Range::between(2.0, true, MAX_POINTS as f64, true, "(whole number)"),
-    )?;
-    let case = crate::flags::whole_opt("--case", args.case, &crate::flags::CASE_INDEX)?;
-    let study = Study::new(s)?;
-    let (input, _) = match case {
-        Some(i) => s.case(i)?,
-        None => s.nominal()?,
-    };
-    let model = study.model(&input)?;
-    let grid: Vec<f64> = (0..points)
-        .map(|i| lo * (hi / lo).powf(i as f64 / (points - 1) as f64))
-        .collect();
     let bar = progress::bar(1, "case");
-    let g = |w: f64| {
-        model
-            .open_loop(w)
-            .ok()
-            .flatten()
-            .map(|m| (m.g, 3 * m.contacts))
-    };
-    let samples = loci(g, &grid);
-    let analysis = analyse(&model, lo, hi, &s.analysis)?;
+    let computed = loci::compute(s, args.case, args.min_hz, args.max_hz, args.points)?;
     bar.finish_and_clear();
+    let (case, samples, analysis) = (computed.case, &computed.samples, &computed.analysis);
     let mut csv = String::from("frequency_hz,locus,re,im\n");
-    for (f, lam) in &samples {
+    for (f, lam) in samples {
         for (j, l) in lam.iter().enumerate() {
             let _ = writeln!(csv, "{f},{j},{},{}", l.re, l.im);
         }
@@ -94,7 +46,7 @@ pub fn run(args: &Args) -> Result<()> {
     let meta = LociRecord {
         provenance: source.provenance("squeal-loci/1"),
         case,
-        frequency_hz: [lo, hi],
+        frequency_hz: computed.frequency_hz,
         points: samples.len(),
         crossings: analysis
             .unstable
@@ -113,7 +65,7 @@ pub fn run(args: &Args) -> Result<()> {
         s.file.name,
         case.map_or("nominal case".to_owned(), |c| format!("case {c}"))
     );
-    plots::loci(&mut set, &title, &samples, &analysis.unstable)?;
+    plots::loci(&mut set, &title, samples, &analysis.unstable)?;
     set.finish()?;
     let mut table = String::new();
     for u in &analysis.unstable {

@@ -24,6 +24,7 @@ from . import _squeal
 from ._squeal import ScenarioError
 
 __all__ = [
+    "Loci",
     "Mobility",
     "Record",
     "Scenario",
@@ -31,6 +32,7 @@ __all__ = [
     "SweepResult",
     "__version__",
     "creep",
+    "loci",
     "mobility",
     "sweep",
 ]
@@ -370,3 +372,58 @@ def mobility(
         scenario = Scenario()
     freqs = None if frequencies is None else [float(f) for f in np.atleast_1d(frequencies)]
     return Mobility(_squeal.mobility(scenario._native, freqs, points))
+
+
+class Loci:
+    """The eigenvalue loci of one case's open loop, as ``squeal loci`` writes them.
+
+    ``frequency_hz`` (shape ``(f,)``); ``eigenvalues``, complex128 of shape ``(f, k)``: the
+    eigenvalues λ of the open loop G(ω) at each frequency, tracked so that column j is one
+    continuous locus (``loci.csv``'s ``locus`` j; NaN where a frequency has fewer); ``case``
+    (None: the nominal case); ``band_hz``; ``crossings``, a structured array of the
+    crossings of the real axis beyond +1 (``frequency_hz``, ``re_lambda``, ``sense``,
+    ``mode_hz``; NaN when no mode dominates), as in ``loci.json``.
+    """
+
+    def __init__(self, native: dict) -> None:
+        self.frequency_hz = np.asarray(native["frequency_hz"], dtype=np.float64)
+        width = native["width"]
+        self.eigenvalues = (
+            np.frombuffer(native["eigenvalues"], dtype="<f8")
+            .view(np.complex128)
+            .reshape(len(self.frequency_hz), width)
+            .copy()
+        )
+        self.case = native["case"]
+        self.band_hz = tuple(native["band_hz"])
+        self.crossings = np.array(
+            [(f, r, s, np.nan if m is None else m) for f, r, s, m in native["crossings"]],
+            dtype=[
+                ("frequency_hz", np.float64),
+                ("re_lambda", np.float64),
+                ("sense", np.int8),
+                ("mode_hz", np.float64),
+            ],
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"Loci(case={self.case}, {len(self.frequency_hz)} frequencies, "
+            f"{len(self.crossings)} crossings)"
+        )
+
+
+def loci(
+    scenario: Optional[Scenario] = None,
+    case: Optional[int] = None,
+    *,
+    min_hz: Optional[float] = None,
+    max_hz: Optional[float] = None,
+    points: int = 20_000,
+) -> Loci:
+    """Eigenvalue loci of case ``case`` (draws as in :func:`sweep`; None: the nominal case)
+    on ``points`` logarithmic frequencies from ``min_hz`` to ``max_hz`` (default and limits:
+    the scenario's band), as ``squeal loci``."""
+    if scenario is None:
+        scenario = Scenario()
+    return Loci(_squeal.loci(scenario._native, case, min_hz, max_hz, points))

@@ -125,3 +125,24 @@ def mobility(
     *,
     points: int = 400,
 ) -> Mobility: ...
+
+class Loci:
+    """The eigenvalue loci of one case (``squeal loci``)."""
+
+    frequency_hz: np.ndarray
+    """Shape (f,), Hz."""
+    eigenvalues: np.ndarray
+    """complex128, (f, k): column j is locus j of loci.csv (NaN where fewer)."""
+    case: Optional[int]
+    band_hz: "tuple[float, float]"
+    crossings: np.ndarray
+    """Structured: frequency_hz, re_lambda (float64), sense (int8), mode_hz (float64, NaN)."""
+
+def loci(
+    scenario: Optional[Scenario] = None,
+    case: Optional[int] = None,
+    *,
+    min_hz: Optional[float] = None,
+    max_hz: Optional[float] = None,
+    points: int = 20000,
+) -> Loci: ...

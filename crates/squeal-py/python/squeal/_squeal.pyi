@@ -41,3 +41,10 @@ def sweep(
 
 def creep(text: str) -> str: ...
 def mobility(scenario: Scenario, frequencies: Optional[list] = None, points: int = 400) -> dict: ...
+def loci(
+    scenario: Scenario,
+    case: Optional[int] = None,
+    min_hz: Optional[float] = None,
+    max_hz: Optional[float] = None,
+    points: int = 20000,
+) -> dict: ...
