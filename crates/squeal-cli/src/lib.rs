@@ -9,13 +9,15 @@
 //! - [`plots`]: the figure inputs handed to `squeal-figures`;
 //! - [`creep`]: one contact's record (`squeal creep`);
 //! - [`mobility`]: the nominal case's mobilities (`squeal mobility`);
-//! - [`loci`]: the eigenvalue loci of one case (`squeal loci`).
+//! - [`loci`]: the eigenvalue loci of one case (`squeal loci`);
+//! - [`damping`]: the damping study (`squeal damping`).
 //!
 //! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
 //! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
 //! [`squeal_loop::LoopError`], with the JSON path of the offending value).
 
 pub mod creep;
+pub mod damping;
 pub mod figure_provenance;
 pub mod finite;
 pub mod flags;

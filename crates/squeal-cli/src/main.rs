@@ -11,8 +11,8 @@ mod stdout;
 // The library half (shared with the Python package), under the names the commands use.
 use squeal_cli::one_line;
 use squeal_cli::{
-    creep, finite, flags, input, loci, mobility, plots, provenance, result_set, scenario_source,
-    sweep,
+    creep, damping, finite, flags, input, loci, mobility, plots, provenance, result_set,
+    scenario_source, sweep,
 };
 
 use clap::{Parser, Subcommand};

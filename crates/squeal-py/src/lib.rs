@@ -8,12 +8,14 @@
 //! turns the JSON and CSV text handed over here into attributes and NumPy arrays.
 //!
 //! While a sweep runs the GIL is released: the cases run on a worker thread (and its rayon
-//! pool) while the calling thread wakes every [`sweep::POLL`] to report progress and to check
-//! for signals (Ctrl-C raises `KeyboardInterrupt` after the cases under way have finished).
+//! pool) while the calling thread wakes every [`background::POLL`] to report progress and
+//! to check for signals (Ctrl-C raises `KeyboardInterrupt` after the cases under way have finished).
 //! Scenario errors raise `squeal.ScenarioError`, a `ValueError` carrying the JSON path of the
 //! offending value and its allowed range ([`errors`]).
 
+mod background;
 mod creep;
+mod damping;
 mod errors;
 mod loci;
 mod mobility;
@@ -22,8 +24,8 @@ mod sweep;
 
 use pyo3::prelude::*;
 
-/// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci` and
-/// `ScenarioError`.
+/// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci`,
+/// `DampingResult`, `damping` and `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
@@ -34,5 +36,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(creep::creep, m)?)?;
     m.add_function(wrap_pyfunction!(mobility::mobility, m)?)?;
     m.add_function(wrap_pyfunction!(loci::loci, m)?)?;
+    m.add_class::<damping::DampingResult>()?;
+    m.add_function(wrap_pyfunction!(damping::damping, m)?)?;
     Ok(())
 }

@@ -2,15 +2,13 @@
 //! and its result (`SweepResult`): the summary as JSON, `unstable.csv` and `cases.csv` as
 //! text (turned into NumPy arrays on the Python side), and `save(dir)`.
 //!
-//! The cases run on a worker thread; the calling thread waits with the GIL released and
-//! wakes every [`POLL`] to call the progress callback (with the GIL, on the calling thread)
-//! and to check for signals. A raised callback or a `KeyboardInterrupt` tells the worker to
-//! start no further case ([`squeal_loop::Study::run_while`]), waits for the cases under way,
-//! and raises.
+//! The cases run in the background ([`background::run`]); a raised progress callback or a
+//! `KeyboardInterrupt` tells the run to start no further case
+//! ([`squeal_loop::Study::run_while`]), waits for the cases under way, and raises.
 
+use crate::background;
 use crate::errors::to_py;
 use crate::scenario::Scenario;
-use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use squeal_cli::flags;
 use squeal_cli::scenario_source::Source;
@@ -18,12 +16,7 @@ use squeal_cli::sweep::{Options, Sweep, cases_csv, run, unstable_csv, write};
 use squeal_loop::Study;
 use squeal_loop::scenario::ranges::CASES;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
-use std::time::{Duration, Instant};
-
-/// How often a waiting `sweep` wakes to report progress and check for Ctrl-C.
-pub const POLL: Duration = Duration::from_millis(100);
+use std::time::Instant;
 
 /// The result of a sweep (native half of `squeal.SweepResult`).
 #[pyclass(frozen, module = "squeal._squeal")]
@@ -97,70 +90,10 @@ pub fn sweep(
     let (options, cases) = options.map_err(|e| to_py(&e))?;
     let source = scenario.load(seed, cases).map_err(|e| to_py(&e))?;
     let total = source.scenario.file.cases;
-    let done = AtomicUsize::new(0);
-    let stop = AtomicBool::new(false);
-    let (tx, rx) = channel();
-    let outcome = std::thread::scope(|s| {
-        s.spawn(|| {
-            let start = Instant::now();
-            let result = Study::new(&source.scenario)
-                .map_err(anyhow::Error::from)
-                .and_then(|study| {
-                    run(&source, &study, &options, start, &|| {
-                        done.fetch_add(1, Ordering::Relaxed);
-                        !stop.load(Ordering::Relaxed)
-                    })
-                });
-            // The receiver is gone only if the caller's thread panicked.
-            let _ = tx.send(result);
-        });
-        wait(py, rx, &done, total, &stop, progress.as_ref())
+    let sweep = background::run(py, progress.as_ref(), total, |keep_going| {
+        let start = Instant::now();
+        let study = Study::new(&source.scenario)?;
+        run(&source, &study, &options, start, keep_going)
     })?;
-    let sweep = outcome.map_err(|e| to_py(&e))?;
     Ok(SweepResult { source, sweep })
-}
-
-/// Waits for the worker's result, reporting progress and checking for signals every
-/// [`POLL`]; on an exception sets `stop`, waits for the worker to end, and raises it.
-fn wait(
-    py: Python<'_>,
-    mut rx: Receiver<anyhow::Result<Sweep>>,
-    done: &AtomicUsize,
-    total: usize,
-    stop: &AtomicBool,
-    progress: Option<&Py<PyAny>>,
-) -> PyResult<anyhow::Result<Sweep>> {
-    let mut reported = usize::MAX;
-    loop {
-        let (back, got) = py.detach(move || {
-            let got = rx.recv_timeout(POLL);
-            (rx, got)
-        });
-        rx = back;
-        let now = done.load(Ordering::Relaxed).min(total);
-        let checked = match progress {
-            Some(callback) if now != reported => {
-                reported = now;
-                callback.call1(py, (now, total)).map(drop)
-            }
-            _ => Ok(()),
-        }
-        .and_then(|()| py.check_signals());
-        match (got, checked) {
-            (Ok(result), Ok(())) => return Ok(result),
-            (Ok(_), Err(e)) => return Err(e),
-            (Err(RecvTimeoutError::Timeout), Ok(())) => {}
-            (Err(RecvTimeoutError::Timeout), Err(e)) => {
-                stop.store(true, Ordering::Relaxed);
-                // The cases under way finish; then the worker reports `Stopped`.
-                let _ = py.detach(move || rx.recv());
-                return Err(e);
-            }
-            (Err(RecvTimeoutError::Disconnected), _) => {
-                return Err(PyRuntimeError::new_err(
-                    "the sweep's worker thread ended early",
-                ));
-            }
-        }
-    }
 }

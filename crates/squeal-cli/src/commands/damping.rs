@@ -2,13 +2,10 @@
 //! mode before and after damping multipliers, given (`--mode HZ:FACTOR`) or searched for
 //! (`--search --target 0.1`).
 
-use crate::{progress, scenario_source, stdout};
-use anyhow::{Context, Result, bail};
+use crate::{damping, progress, scenario_source, stdout};
+use anyhow::{Context, Result};
 use squeal_loop::scenario::{DampingMultiplier, ranges};
-use squeal_loop::{
-    DampingOutcome, DampingReport, DampingSearch, ModeOccurrence, SearchParams, apply_multipliers,
-    search_multipliers,
-};
+use squeal_loop::{DampingOutcome, ModeOccurrence};
 
 /// Arguments of `squeal damping`.
 #[derive(clap::Args)]
@@ -50,52 +47,32 @@ fn parse_multiplier(text: &str) -> Result<DampingMultiplier> {
 
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
-    if args.modes.is_empty() != args.search {
-        bail!("give either --mode HZ:FACTOR (one or more) or --search");
-    }
-    squeal_loop::TARGET.check("--target", args.target)?;
-    squeal_loop::MAX_FACTOR.check("--max-factor", args.max_factor)?;
-    let modes = args
-        .modes
-        .iter()
-        .map(|m| parse_multiplier(m))
-        .collect::<Result<Vec<_>>>()?;
-    let threads = args.draws.threads()?;
+    let mut request = damping::Request {
+        multipliers: args
+            .modes
+            .iter()
+            .map(|m| parse_multiplier(m))
+            .collect::<Result<Vec<_>>>()?,
+        search: args.search,
+        target: args.target,
+        max_factor: args.max_factor,
+        threads: None,
+    };
+    request.check()?;
+    request.threads = args.draws.threads()?;
     let (source, mut set) = args.input.open(args.draws.seed, args.draws.cases()?)?;
-    let scenario = &source.scenario;
-    let cases = scenario.file.cases;
-    let bar = progress::bar(0, "cases (all runs)");
+    let cases = source.scenario.file.cases;
+    let bar = progress::bar(request.steps(cases) as u64, "cases (all runs)");
     let tick = || {
         bar.inc_length(0);
         bar.inc(1);
     };
-    let outcome = if args.search {
-        bar.set_length(cases as u64 * 20);
-        let params = SearchParams {
-            target: args.target,
-            max_factor: args.max_factor,
-            ..SearchParams::default()
-        };
-        search_multipliers(scenario, cases, &params, threads, &tick)?
-    } else {
-        bar.set_length(2 * cases as u64);
-        apply_multipliers(scenario, cases, &modes, threads, &tick)?
-    };
+    let result = damping::run(&source, &request, &tick)?;
     bar.finish_and_clear();
-    let report = DampingReport::new(
-        source.provenance(DampingReport::SCHEMA),
-        cases,
-        if args.search {
-            DampingSearch::Search
-        } else {
-            DampingSearch::Given
-        },
-        args.target,
-        &outcome,
-    );
-    set.write_json("damping.json", &report)?;
+    damping::write(&mut set, &result)?;
     set.finish()?;
-    stdout::emit(&table(&outcome, args.target))?;
+    let outcome = &result.outcome;
+    stdout::emit(&table(outcome, args.target))?;
     stdout::note!(
         "{} Monte-Carlo runs of {cases} cases; written {}",
         outcome.runs,

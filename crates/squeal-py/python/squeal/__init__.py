@@ -24,6 +24,7 @@ from . import _squeal
 from ._squeal import ScenarioError
 
 __all__ = [
+    "DampingResult",
     "Loci",
     "Mobility",
     "Record",
@@ -32,6 +33,7 @@ __all__ = [
     "SweepResult",
     "__version__",
     "creep",
+    "damping",
     "loci",
     "mobility",
     "sweep",
@@ -427,3 +429,67 @@ def loci(
     if scenario is None:
         scenario = Scenario()
     return Loci(_squeal.loci(scenario._native, case, min_hz, max_hz, points))
+
+
+class DampingResult:
+    """The result of :func:`damping`: every field of ``damping.json`` as an attribute
+    (``result.before``, ``result.after``, ``result.multipliers``; ``report`` is the whole
+    record), and :meth:`save`."""
+
+    def __init__(self, native: Any) -> None:
+        self._native = native
+        self.report = Record(json.loads(native.report_json()))
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self.report, name)
+
+    def __dir__(self) -> Iterable[str]:
+        return sorted(set(super().__dir__()) | set(self.report.keys()))
+
+    def save(self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False) -> None:
+        """Writes the files of ``squeal damping --out dir``: ``damping.json`` and
+        ``manifest.json``."""
+        self._native.save(os.fspath(dir), force)
+
+
+def damping(
+    scenario: Optional[Scenario] = None,
+    modes: Union[None, dict, Iterable["tuple[float, float]"]] = None,
+    *,
+    search: bool = False,
+    target: float = 0.1,
+    max_factor: float = 100.0,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    progress: ProgressArg = None,
+) -> DampingResult:
+    """The damping study, as ``squeal damping``: occurrence of squeal per wheel mode before
+    and after multiplying the damping of the modes nearest the given frequencies
+    (``modes={2480: 15, 1420: 5}`` or pairs ``(hz, factor)``), or, with ``search=True``, the
+    smallest multipliers that bring every mode below ``target`` (at most ``max_factor``).
+    ``cases``, ``seed``, ``threads`` and ``progress`` as in :func:`sweep`; the study's
+    Monte Carlos run to the end before Ctrl-C is raised."""
+    if scenario is None:
+        scenario = Scenario()
+    pairs = list(modes.items()) if isinstance(modes, dict) else list(modes or [])
+    if bool(pairs) == bool(search):
+        raise ValueError("give either modes (one or more (hz, factor)) or search=True")
+    callback, close = _progress(progress)
+    try:
+        native = _squeal.damping(
+            scenario._native,
+            [(float(h), float(f)) for h, f in pairs],
+            search,
+            target,
+            max_factor,
+            cases,
+            seed,
+            threads,
+            callback,
+        )
+    finally:
+        close()
+    return DampingResult(native)

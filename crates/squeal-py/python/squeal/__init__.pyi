@@ -146,3 +146,24 @@ def loci(
     max_hz: Optional[float] = None,
     points: int = 20000,
 ) -> Loci: ...
+
+class DampingResult:
+    """The result of :func:`damping`: the fields of damping.json as attributes."""
+
+    report: Record
+    """damping.json (``squeal-damping/1``)."""
+    def __getattr__(self, name: str) -> Any: ...
+    def save(self, dir: PathLike, *, force: bool = False) -> None: ...
+
+def damping(
+    scenario: Optional[Scenario] = None,
+    modes: Union[None, dict, Iterable["tuple[float, float]"]] = None,
+    *,
+    search: bool = False,
+    target: float = 0.1,
+    max_factor: float = 100.0,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    progress: ProgressArg = None,
+) -> DampingResult: ...

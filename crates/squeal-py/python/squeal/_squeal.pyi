@@ -48,3 +48,19 @@ def loci(
     max_hz: Optional[float] = None,
     points: int = 20000,
 ) -> dict: ...
+
+class DampingResult:
+    def report_json(self) -> str: ...
+    def save(self, dir: str, force: bool = False) -> None: ...
+
+def damping(
+    scenario: Scenario,
+    modes: list = ...,
+    search: bool = False,
+    target: float = 0.1,
+    max_factor: float = 100.0,
+    cases: Optional[int] = None,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
+) -> DampingResult: ...
