@@ -10,7 +10,8 @@
 //! - [`creep`]: one contact's record (`squeal creep`);
 //! - [`mobility`]: the nominal case's mobilities (`squeal mobility`);
 //! - [`loci`]: the eigenvalue loci of one case (`squeal loci`);
-//! - [`damping`]: the damping study (`squeal damping`).
+//! - [`damping`]: the damping study (`squeal damping`);
+//! - [`fe_wheel`]: the wheel cross-section of the FE model (`squeal wheel-fe`).
 //!
 //! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
 //! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
@@ -18,6 +19,7 @@
 
 pub mod creep;
 pub mod damping;
+pub mod fe_wheel;
 pub mod figure_provenance;
 pub mod finite;
 pub mod flags;

@@ -11,7 +11,7 @@ mod stdout;
 // The library half (shared with the Python package), under the names the commands use.
 use squeal_cli::one_line;
 use squeal_cli::{
-    creep, damping, finite, flags, input, loci, mobility, plots, provenance, result_set,
+    creep, damping, fe_wheel, finite, flags, input, loci, mobility, plots, provenance, result_set,
     scenario_source, sweep,
 };
 

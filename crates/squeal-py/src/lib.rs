@@ -17,6 +17,7 @@ mod background;
 mod creep;
 mod damping;
 mod errors;
+mod fe_model;
 mod loci;
 mod mobility;
 mod scenario;
@@ -25,7 +26,7 @@ mod sweep;
 use pyo3::prelude::*;
 
 /// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci`,
-/// `DampingResult`, `damping` and `ScenarioError`.
+/// `DampingResult`, `damping`, `wheel_fe` and `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
@@ -38,5 +39,6 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(loci::loci, m)?)?;
     m.add_class::<damping::DampingResult>()?;
     m.add_function(wrap_pyfunction!(damping::damping, m)?)?;
+    m.add_function(wrap_pyfunction!(fe_model::wheel_fe, m)?)?;
     Ok(())
 }

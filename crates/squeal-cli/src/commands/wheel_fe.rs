@@ -3,11 +3,11 @@
 //! nominal contact point is not on the section boundary).
 
 use crate::result_set::{MANIFEST_SCHEMA, ResultSet};
-use crate::{input, plots, progress, provenance, stdout};
+use crate::{fe_wheel, input, plots, progress, provenance, stdout};
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use wheel_fe::{Params, Progress, Section, solve_section};
+use wheel_fe::{Params, Progress, solve_section};
 
 /// Arguments of `squeal wheel-fe`.
 #[derive(clap::Args)]
@@ -31,13 +31,7 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> Result<()> {
     let text = input::read_text(&args.section)?;
-    let mut section = Section::from_json_str(&text)?;
-    if let Some(f) = args.max_hz {
-        if !(f.is_finite() && f > 0.0 && f <= 1e6) {
-            anyhow::bail!("--max-hz: {f} is outside the allowed range (0, 1e6] Hz");
-        }
-        section.max_hz = f;
-    }
+    let section = fe_wheel::read(&text, args.max_hz)?;
     let name = args
         .out
         .file_name()

@@ -31,12 +31,14 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "SweepResult",
+    "WheelFe",
     "__version__",
     "creep",
     "damping",
     "loci",
     "mobility",
     "sweep",
+    "wheel_fe",
 ]
 __version__: str = _squeal.__version__
 
@@ -493,3 +495,46 @@ def damping(
     finally:
         close()
     return DampingResult(native)
+
+
+class WheelFe:
+    """The axisymmetric FE model of a wheel cross-section, as ``squeal wheel-fe`` writes it.
+
+    ``model``: the ``squeal-wheel-modal`` file's content (a dict; put it in a scenario as
+    ``wheel.modal_model`` or ``json.dump`` it to a file); ``modes``: a structured array of
+    every mode found (``frequency_hz``, ``nodal_diameters``, ``family``, ``nodal_circles``,
+    ``damping_ratio``, ``rigid_body``), the table ``squeal wheel-fe`` prints (there without
+    the rigid-body modes).
+    """
+
+    def __init__(self, model: str, modes: list) -> None:
+        self.model = json.loads(model)
+        width = max([len(m[2]) for m in modes] + [1])
+        self.modes = np.array(
+            [tuple(m) for m in modes],
+            dtype=[
+                ("frequency_hz", np.float64),
+                ("nodal_diameters", np.int64),
+                ("family", f"U{width}"),
+                ("nodal_circles", np.int64),
+                ("damping_ratio", np.float64),
+                ("rigid_body", np.bool_),
+            ],
+        )
+
+    def __repr__(self) -> str:
+        return f"WheelFe({self.model.get('name')!r}, {len(self.modes)} modes)"
+
+
+def wheel_fe(
+    section: Union[dict, str, "os.PathLike[str]"], *, max_hz: Optional[float] = None
+) -> WheelFe:
+    """The FE model of a wheel cross-section (``squeal-wheel-section/1``: its content as a
+    dictionary, or its file; ``docs/wheel-fe.md``), keeping modes up to ``max_hz`` (in
+    (0, 1e6] Hz; default: the section's ``max_hz``), as ``squeal wheel-fe``."""
+    if isinstance(section, dict):
+        text = json.dumps(section)
+    else:
+        with open(os.fspath(section), encoding="utf-8") as f:
+            text = f.read()
+    return WheelFe(*_squeal.wheel_fe(text, max_hz))

@@ -167,3 +167,14 @@ def damping(
     threads: Optional[int] = None,
     progress: ProgressArg = None,
 ) -> DampingResult: ...
+
+class WheelFe:
+    """The FE model of a wheel cross-section (``squeal wheel-fe``)."""
+
+    model: dict
+    """The squeal-wheel-modal file's content."""
+    modes: np.ndarray
+    """Structured: frequency_hz, nodal_diameters, family, nodal_circles, damping_ratio,
+    rigid_body."""
+
+def wheel_fe(section: Union[dict, PathLike], *, max_hz: Optional[float] = None) -> WheelFe: ...
