@@ -11,9 +11,10 @@
 
 use crate::analysis::{CaseAnalysis, analyse};
 use crate::case_model::{CaseInput, CaseModel, ElasticRail};
-use crate::error::{Result, invalid};
+use crate::error::{LoopError, Result, invalid};
 use crate::scenario::{Drawn, FrequencyRange, Range, Scenario};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 use track_mobility::{RailFit, RailFitParams, RailMobilityTable, TableParams, TrackConfig};
 
 /// Most worker threads of a run: beyond the cores of any workstation, each thread only adds
@@ -179,6 +180,22 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        self.run_while(cases, threads, &|| {
+            progress();
+            true
+        })
+    }
+
+    /// [`Study::run`] that can be stopped: `progress` is called after each case and returns
+    /// whether to go on. Once it has returned `false` no further case starts, the cases
+    /// under way finish, and the run ends with [`LoopError::Stopped`] (an interrupted
+    /// Monte Carlo has no summary: its cases would not be `0..cases`).
+    pub fn run_while(
+        &self,
+        cases: usize,
+        threads: Option<usize>,
+        progress: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Vec<CaseRecord>> {
         self.run_each(cases, threads, progress, &|i| self.run_case(i))
     }
 
@@ -190,10 +207,14 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<CaseRecord>> {
+        let go_on = || {
+            progress();
+            true
+        };
         self.run_each(
             points.len(),
             threads,
-            progress,
+            &go_on,
             &|i| match self.scenario.case_at(&points[i]) {
                 Ok((input, drawn)) => self.analyse_input(i, &input, drawn),
                 Err(e) => failed_record(i, e.to_string()),
@@ -202,12 +223,13 @@ impl<'s> Study<'s> {
     }
 
     /// `case(i)` for `i` in `0..n` on `threads` threads, in order, after checking the threads
-    /// and the nominal case; an error if every case failed.
+    /// and the nominal case, while `progress` (called after each) says to go on; an error if
+    /// every case failed.
     fn run_each(
         &self,
         n: usize,
         threads: Option<usize>,
-        progress: &(dyn Fn() + Sync),
+        progress: &(dyn Fn() -> bool + Sync),
         case: &(dyn Fn(usize) -> CaseRecord + Sync),
     ) -> Result<Vec<CaseRecord>> {
         if let Some(t) = threads {
@@ -219,16 +241,26 @@ impl<'s> Study<'s> {
             .num_threads(threads.unwrap_or(0))
             .build()
             .map_err(|e| invalid("threads", e.to_string()))?;
-        let records: Vec<CaseRecord> = pool.install(|| {
+        let stop = AtomicBool::new(false);
+        let records: Option<Vec<CaseRecord>> = pool.install(|| {
             (0..n)
                 .into_par_iter()
                 .map(|i| {
+                    if stop.load(Ordering::Relaxed) {
+                        return None;
+                    }
                     let r = case(i);
-                    progress();
-                    r
+                    if !progress() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                    Some(r)
                 })
                 .collect()
         });
+        let records = match records {
+            Some(r) if !stop.load(Ordering::Relaxed) => r,
+            _ => return Err(LoopError::Stopped { cases: n }),
+        };
         some_case_succeeded(&records)?;
         Ok(records)
     }
