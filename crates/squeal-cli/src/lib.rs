@@ -11,7 +11,8 @@
 //! - [`mobility`]: the nominal case's mobilities (`squeal mobility`);
 //! - [`loci`]: the eigenvalue loci of one case (`squeal loci`);
 //! - [`damping`]: the damping study (`squeal damping`);
-//! - [`fe_wheel`]: the wheel cross-section of the FE model (`squeal wheel-fe`).
+//! - [`fe_wheel`]: the wheel cross-section of the FE model (`squeal wheel-fe`);
+//! - [`simulate`]: cases integrated in time and their result files (`squeal simulate`).
 //!
 //! The subcommands themselves (argument parsing, tables, progress bars) live in the binary.
 //! Errors are `anyhow` errors whose chain keeps the model crates' typed errors (e.g.
@@ -30,6 +31,7 @@ pub mod plots;
 pub mod provenance;
 pub mod result_set;
 pub mod scenario_source;
+pub mod simulate;
 pub mod sweep;
 
 /// An error on one line (how the program prints it): the chain of contexts, innermost last. A cause whose text the message before it

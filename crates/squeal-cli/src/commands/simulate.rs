@@ -10,17 +10,12 @@
 //! tone of each, its amplitude and level, and the tones grouped over the cases. Every JSON
 //! file records the scenario, its SHA-256, the program version and the seed.
 
-use crate::result_set::ResultSet;
-use crate::{flags, plots, progress, scenario_source, stdout};
+use crate::{flags, progress, scenario_source, stdout};
 use anyhow::{Context, Result, bail};
+use squeal_cli::simulate;
+use squeal_loop::StudySummary;
 use squeal_loop::scenario::ranges;
-use squeal_loop::{Study, StudySummary, analyse};
-use squeal_time::{
-    CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
-    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain, TimeError,
-    ToneState, write_spectra_csv,
-};
-use std::fmt::Write as _;
+use squeal_time::ToneState;
 use std::path::PathBuf;
 
 /// Arguments of `squeal simulate`.
@@ -70,48 +65,6 @@ pub struct Args {
     /// Skip the figures.
     #[arg(long)]
     no_figures: bool,
-}
-
-/// The library's parameters set by a flag of `squeal simulate`.
-const FLAGS: &[(&str, &str)] = &[
-    ("duration_s", "--duration"),
-    ("time_step_s", "--time-step"),
-    ("perturbation_m_s", "--perturbation"),
-    ("radiation.wheel_radius_m", "--wheel-radius"),
-    ("radiation.receiver_distance_m", "--receiver-distance"),
-    ("radiation.receiver_height_m", "--receiver-height"),
-];
-
-/// A range error of the time-domain library named by the flag that set the value. The hub
-/// radius has no flag: it must stay below `--wheel-radius`, which is then at fault.
-fn named_as_flag(e: TimeError, args: &Args) -> anyhow::Error {
-    match e {
-        TimeError::Invalid { field, .. } if field == "radiation.hub_radius_m" => {
-            TimeError::Invalid {
-                field: "--wheel-radius".into(),
-                value: args.wheel_radius.to_string(),
-                allowed: format!(
-                    "above the radiation model's hub radius {} m",
-                    RadiationParams::default().hub_radius_m
-                ),
-            }
-            .into()
-        }
-        TimeError::Invalid {
-            field,
-            value,
-            allowed,
-        } => TimeError::Invalid {
-            field: FLAGS
-                .iter()
-                .find(|(f, _)| *f == field)
-                .map_or(field, |(_, flag)| (*flag).to_owned()),
-            value,
-            allowed,
-        }
-        .into(),
-        other => other.into(),
-    }
 }
 
 /// The `squeal sweep` summary of `--from-sweep`, if given, with its path.
@@ -193,76 +146,32 @@ pub fn run(args: &Args) -> Result<()> {
         seed(args, sweep.as_ref())?,
         None,
     )?;
-    let scenario = &source.scenario;
     let cases = selected_cases(args, &source, sweep.as_ref())?;
     let mut set = args.input.results(&source)?;
-    let f = scenario.file.frequency_hz;
-    let study = Study::new(scenario)?;
-    study.check_nominal()?;
-    let params = SimulationParams {
+    let options = simulate::Options {
         duration_s: args.duration,
         time_step_s: args.time_step,
-        contact: if args.linear {
-            ContactModel::Linearised
-        } else {
-            ContactModel::Nonlinear
-        },
+        linear: args.linear,
         perturbation_m_s: args.perturbation,
-        // The seed recorded in the outputs (--seed, the sweep's or the scenario's) draws the
-        // perturbation's signs.
-        seed: scenario.file.seed,
-        ..SimulationParams::default()
+        wheel_radius_m: args.wheel_radius,
+        receiver_distance_m: args.receiver_distance,
+        receiver_height_m: args.receiver_height,
     };
-    let td = TimeDomain::new(scenario, params).map_err(|e| named_as_flag(e, args))?;
-    let report_params = ReportParams {
-        band_hz: [f.min, f.max],
-        radiation: RadiationParams {
-            wheel_radius_m: args.wheel_radius,
-            receiver_distance_m: args.receiver_distance,
-            receiver_height_m: args.receiver_height,
-            ..RadiationParams::default()
-        },
-        ..ReportParams::default()
-    };
-    report_params
-        .radiation
-        .check()
-        .map_err(|e| named_as_flag(e, args))?;
-    let bar = progress::bar((td.steps() * cases.len()) as u64, "steps");
+    let setup = simulate::setup(&source, &options)?;
+    let steps = setup.time_domain.steps();
+    let bar = progress::bar((steps * cases.len()) as u64, "steps");
     let mut rows = Vec::new();
     for (k, case) in cases.iter().enumerate() {
-        let (input, drawn) = match case {
-            Some(c) => scenario.case(*c)?,
-            None => scenario.nominal()?,
-        };
-        let label = case.map_or("nominal".to_owned(), |c| format!("case-{c}"));
-        let model = study
-            .model(&input)
-            .with_context(|| format!("{label}: preparing the case"))?;
-        let analysis = analyse(&model, f.min, f.max, &scenario.analysis)?;
-        let base = (k * td.steps()) as u64;
-        let sim = td
-            .simulate(&model, &mut |done, _| bar.set_position(base + done as u64))
-            .with_context(|| format!("{label}: simulating"))?;
-        let report = sim.report(&analysis.unstable, &report_params)?;
-        write_case(&mut set, &label, &sim, &report_params)?;
-        let summary = CaseSummary::new(
-            source.provenance(CaseSummary::SCHEMA),
-            CaseLabel::from(*case),
-            &drawn,
-            td.params(),
-            report,
-        );
-        set.write_json(&format!("{label}/summary.json"), &summary)?;
-        if !args.no_figures {
-            plots::simulation(&mut set, &label, &sim)?;
-        }
-        rows.push((summary.case, summary.report));
+        let base = (k * steps) as u64;
+        let run = simulate::run_case(&source, &setup, *case, &mut |done, _| {
+            bar.set_position(base + done as u64)
+        })?;
+        simulate::write_case(&mut set, &setup, &run, !args.no_figures)?;
+        rows.push((run.summary.case, run.summary.report));
     }
     bar.finish_and_clear();
-    let summary = SimulateSummary::new(source.provenance(SimulateSummary::SCHEMA), &td, &rows);
-    set.write_json("summary.json", &summary)?;
-    set.write_csv("cases.csv", &cases_csv(&rows))?;
+    let summary = simulate::summary(&source, &setup, &rows);
+    simulate::write_summary(&mut set, &summary, &rows)?;
     set.finish()?;
     for (c, r) in &rows {
         let label = c
@@ -297,86 +206,4 @@ pub fn run(args: &Args) -> Result<()> {
     }
     stdout::note!("results in {}", args.input.out.display());
     Ok(())
-}
-
-/// Writes the CSV text that `write` produces to `rel` of the set.
-fn write_csv(
-    set: &mut ResultSet,
-    rel: &str,
-    write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>,
-) -> Result<()> {
-    let mut bytes = Vec::new();
-    write(&mut bytes).with_context(|| format!("formatting {rel}"))?;
-    let text = String::from_utf8(bytes).with_context(|| format!("{rel}: not UTF-8 text"))?;
-    set.write_csv(rel, &text)
-}
-
-/// The CSV files of one case, in the folder `label` of the set.
-fn write_case(
-    set: &mut ResultSet,
-    label: &str,
-    sim: &Simulation,
-    report_params: &ReportParams,
-) -> Result<()> {
-    let f_max = report_params.band_hz[1];
-    write_csv(set, &format!("{label}/time_history.csv"), |w| {
-        sim.write_time_history_csv(w)
-    })?;
-    let (t0, t1) = sim.analysis_window();
-    let (axial, radial) = sim.spectra(t0, t1);
-    write_csv(set, &format!("{label}/spectrum.csv"), |w| {
-        write_spectra_csv(w, &axial, &radial, 1.25 * f_max)
-    })?;
-    let sg = sim.spectrogram(&SpectrogramParams {
-        max_frequency_hz: 1.25 * f_max,
-        ..SpectrogramParams::default()
-    });
-    write_csv(set, &format!("{label}/spectrogram.csv"), |w| {
-        sg.write_csv(w)
-    })?;
-    let sound = sim.sound(&report_params.radiation)?;
-    write_csv(set, &format!("{label}/sound.csv"), |w| {
-        sound.write_csv(w, 1.25 * f_max)
-    })
-}
-
-fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
-    let mut s = String::from(
-        "case,dominant_hz,axial_rms_m_s,radial_rms_m_s,limit_cycle,spl_db,spl_dba,predicted,grew,grew_hz,state,linear_hz,linear_growth_per_s\n",
-    );
-    for (c, r) in rows {
-        let t = r.dominant_tone;
-        let grew: Vec<String> = r
-            .crossings
-            .iter()
-            .filter(|x| x.grew)
-            .map(|x| format!("{:.1}", x.frequency_hz))
-            .collect();
-        let list = |f: fn(&squeal_time::LinearTone) -> f64| {
-            let v: Vec<String> = r
-                .linear_tones
-                .iter()
-                .map(|l| format!("{:.2}", f(l)))
-                .collect();
-            v.join(";")
-        };
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{:.2},{:.2},{},{},{},{},{},{}",
-            c.index().map_or("nominal".to_owned(), |c| c.to_string()),
-            t.map_or(String::new(), |t| format!("{:.2}", t.frequency_hz)),
-            t.map_or(String::new(), |t| format!("{:e}", t.axial_rms_m_s)),
-            t.map_or(String::new(), |t| format!("{:e}", t.radial_rms_m_s)),
-            t.map_or(String::new(), |t| t.limit_cycle.to_string()),
-            r.sound.spl_db,
-            r.sound.spl_dba,
-            r.crossings.len(),
-            grew.len(),
-            grew.join(";"),
-            t.map_or(String::new(), |t| t.state.to_string()),
-            list(|l| l.frequency_hz),
-            list(|l| l.growth_rate_per_s)
-        );
-    }
-    s
 }

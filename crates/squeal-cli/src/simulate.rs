@@ -1,0 +1,323 @@
+//! Cases of a scenario integrated in time (`squeal-time`) and their result files: what
+//! `squeal simulate` computes and writes, callable without a command line (the Python
+//! package's `simulate` and `save`).
+//!
+//! [`setup`] checks the options and prepares the time domain; [`run_case`] simulates one
+//! case and reports it ([`CaseRun`]: the [`Simulation`] and the [`CaseSummary`] of
+//! `case-N/summary.json`); [`write_case`] puts the case's files into a [`ResultSet`] and
+//! [`write_summary`] the files over all cases (`summary.json`, `cases.csv`).
+
+use crate::plots;
+use crate::result_set::ResultSet;
+use crate::scenario_source::Source;
+use anyhow::{Context, Result};
+use squeal_loop::{Study, analyse};
+use squeal_time::{
+    CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
+    SimulateSummary, Simulation, SimulationParams, SpectrogramParams, TimeDomain, TimeError,
+    write_spectra_csv,
+};
+use std::fmt::Write as _;
+
+/// How to simulate, beyond the scenario (whose seed draws the cases and the perturbation's
+/// signs). The defaults are those of `squeal simulate`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Simulated time per case, s, in (0, 1000] and at most 1e9 time steps (`--duration`).
+    pub duration_s: f64,
+    /// Time step, s (None: 1/(20 f_max)); at most 1/(4 f_max) and 0.01 s (`--time-step`).
+    pub time_step_s: Option<f64>,
+    /// The loop's linearised contact law instead of Hertz + FASTSIM (`--linear`).
+    pub linear: bool,
+    /// Initial contact velocity of each mode, m/s (`--perturbation`).
+    pub perturbation_m_s: f64,
+    /// Wheel radius for the radiation model, m (`--wheel-radius`).
+    pub wheel_radius_m: f64,
+    /// Receiver distance from the wheel, m (`--receiver-distance`).
+    pub receiver_distance_m: f64,
+    /// Receiver height above the rail head, m (`--receiver-height`).
+    pub receiver_height_m: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        let radiation = RadiationParams::default();
+        Self {
+            duration_s: 0.5,
+            time_step_s: None,
+            linear: false,
+            perturbation_m_s: 1e-4,
+            wheel_radius_m: radiation.wheel_radius_m,
+            receiver_distance_m: radiation.receiver_distance_m,
+            receiver_height_m: radiation.receiver_height_m,
+        }
+    }
+}
+
+/// The library's parameters set by a flag of `squeal simulate`.
+const FLAGS: &[(&str, &str)] = &[
+    ("duration_s", "--duration"),
+    ("time_step_s", "--time-step"),
+    ("perturbation_m_s", "--perturbation"),
+    ("radiation.wheel_radius_m", "--wheel-radius"),
+    ("radiation.receiver_distance_m", "--receiver-distance"),
+    ("radiation.receiver_height_m", "--receiver-height"),
+];
+
+/// A range error of the time-domain library named by the flag that set the value. The hub
+/// radius has no flag: it must stay below `--wheel-radius`, which is then at fault.
+fn named_as_flag(e: TimeError, options: &Options) -> anyhow::Error {
+    match e {
+        TimeError::Invalid { field, .. } if field == "radiation.hub_radius_m" => {
+            TimeError::Invalid {
+                field: "--wheel-radius".into(),
+                value: options.wheel_radius_m.to_string(),
+                allowed: format!(
+                    "above the radiation model's hub radius {} m",
+                    RadiationParams::default().hub_radius_m
+                ),
+            }
+            .into()
+        }
+        TimeError::Invalid {
+            field,
+            value,
+            allowed,
+        } => TimeError::Invalid {
+            field: FLAGS
+                .iter()
+                .find(|(f, _)| *f == field)
+                .map_or(field, |(_, flag)| (*flag).to_owned()),
+            value,
+            allowed,
+        }
+        .into(),
+        other => other.into(),
+    }
+}
+
+/// What every case of a run shares: the loop study, the time domain and the report's
+/// parameters.
+pub struct Setup<'a> {
+    /// The scenario's study (its cases' models).
+    pub study: Study<'a>,
+    /// The time integration.
+    pub time_domain: TimeDomain,
+    /// Band and radiation model of the reports.
+    pub report_params: ReportParams,
+}
+
+/// Checks the nominal case and `options` (range errors name the flags) and prepares the
+/// time domain of `source`.
+pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
+    let scenario = &source.scenario;
+    let f = scenario.file.frequency_hz;
+    let study = Study::new(scenario)?;
+    study.check_nominal()?;
+    let params = SimulationParams {
+        duration_s: options.duration_s,
+        time_step_s: options.time_step_s,
+        contact: if options.linear {
+            ContactModel::Linearised
+        } else {
+            ContactModel::Nonlinear
+        },
+        perturbation_m_s: options.perturbation_m_s,
+        // The seed recorded in the outputs (--seed, the sweep's or the scenario's) draws the
+        // perturbation's signs.
+        seed: scenario.file.seed,
+        ..SimulationParams::default()
+    };
+    let time_domain = TimeDomain::new(scenario, params).map_err(|e| named_as_flag(e, options))?;
+    let report_params = ReportParams {
+        band_hz: [f.min, f.max],
+        radiation: RadiationParams {
+            wheel_radius_m: options.wheel_radius_m,
+            receiver_distance_m: options.receiver_distance_m,
+            receiver_height_m: options.receiver_height_m,
+            ..RadiationParams::default()
+        },
+        ..ReportParams::default()
+    };
+    report_params
+        .radiation
+        .check()
+        .map_err(|e| named_as_flag(e, options))?;
+    Ok(Setup {
+        study,
+        time_domain,
+        report_params,
+    })
+}
+
+/// One case simulated.
+pub struct CaseRun {
+    /// Its folder in the result set: `case-N` or `nominal`.
+    pub label: String,
+    /// The time histories.
+    pub simulation: Simulation,
+    /// The content of `case-N/summary.json`.
+    pub summary: CaseSummary,
+}
+
+/// Simulates case `case` (None: the nominal case) of `source`, calling `progress(step,
+/// steps)` as it goes.
+pub fn run_case(
+    source: &Source,
+    setup: &Setup,
+    case: Option<usize>,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<CaseRun> {
+    let scenario = &source.scenario;
+    let f = scenario.file.frequency_hz;
+    let (input, drawn) = match case {
+        Some(c) => scenario.case(c)?,
+        None => scenario.nominal()?,
+    };
+    let label = case.map_or("nominal".to_owned(), |c| format!("case-{c}"));
+    let model = setup
+        .study
+        .model(&input)
+        .with_context(|| format!("{label}: preparing the case"))?;
+    let analysis = analyse(&model, f.min, f.max, &scenario.analysis)?;
+    let simulation = setup
+        .time_domain
+        .simulate(&model, progress)
+        .with_context(|| format!("{label}: simulating"))?;
+    let report = simulation.report(&analysis.unstable, &setup.report_params)?;
+    let summary = CaseSummary::new(
+        source.provenance(CaseSummary::SCHEMA),
+        CaseLabel::from(case),
+        &drawn,
+        setup.time_domain.params(),
+        report,
+    );
+    Ok(CaseRun {
+        label,
+        simulation,
+        summary,
+    })
+}
+
+/// The CSV text that `write` produces.
+fn csv_text(name: &str, write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>) -> Result<String> {
+    let mut bytes = Vec::new();
+    write(&mut bytes).with_context(|| format!("formatting {name}"))?;
+    String::from_utf8(bytes).with_context(|| format!("{name}: not UTF-8 text"))
+}
+
+/// `time_history.csv` of a case.
+pub fn time_history_csv(sim: &Simulation) -> Result<String> {
+    csv_text("time_history.csv", |w| sim.write_time_history_csv(w))
+}
+
+/// The analysis files of a case, as (file name, text): `spectrum.csv` and `sound.csv` over
+/// the analysis window and `spectrogram.csv`, up to 1.25 times the band's top.
+pub fn analysis_csv(
+    sim: &Simulation,
+    report_params: &ReportParams,
+) -> Result<Vec<(&'static str, String)>> {
+    let f_max = report_params.band_hz[1];
+    let (t0, t1) = sim.analysis_window();
+    let (axial, radial) = sim.spectra(t0, t1);
+    let spectrum = csv_text("spectrum.csv", |w| {
+        write_spectra_csv(w, &axial, &radial, 1.25 * f_max)
+    })?;
+    let sg = sim.spectrogram(&SpectrogramParams {
+        max_frequency_hz: 1.25 * f_max,
+        ..SpectrogramParams::default()
+    });
+    let spectrogram = csv_text("spectrogram.csv", |w| sg.write_csv(w))?;
+    let sound = sim.sound(&report_params.radiation)?;
+    let sound = csv_text("sound.csv", |w| sound.write_csv(w, 1.25 * f_max))?;
+    Ok(vec![
+        ("spectrum.csv", spectrum),
+        ("spectrogram.csv", spectrogram),
+        ("sound.csv", sound),
+    ])
+}
+
+/// Writes the files of one case into its folder of `set`: `time_history.csv`,
+/// `spectrum.csv`, `spectrogram.csv`, `sound.csv`, `summary.json`, and with `figures` the
+/// time history and the spectrograms.
+pub fn write_case(set: &mut ResultSet, setup: &Setup, run: &CaseRun, figures: bool) -> Result<()> {
+    let label = &run.label;
+    set.write_csv(
+        &format!("{label}/time_history.csv"),
+        &time_history_csv(&run.simulation)?,
+    )?;
+    for (name, text) in analysis_csv(&run.simulation, &setup.report_params)? {
+        set.write_csv(&format!("{label}/{name}"), &text)?;
+    }
+    set.write_json(&format!("{label}/summary.json"), &run.summary)?;
+    if figures {
+        plots::simulation(set, label, &run.simulation)?;
+    }
+    Ok(())
+}
+
+/// The content of `summary.json` over the cases `rows` (label and report).
+pub fn summary(
+    source: &Source,
+    setup: &Setup,
+    rows: &[(CaseLabel, CaseReport)],
+) -> SimulateSummary {
+    SimulateSummary::new(
+        source.provenance(SimulateSummary::SCHEMA),
+        &setup.time_domain,
+        rows,
+    )
+}
+
+/// Writes `summary.json` and `cases.csv` over the cases `rows` into `set` (without
+/// finishing it).
+pub fn write_summary(
+    set: &mut ResultSet,
+    summary: &SimulateSummary,
+    rows: &[(CaseLabel, CaseReport)],
+) -> Result<()> {
+    set.write_json("summary.json", summary)?;
+    set.write_csv("cases.csv", &cases_csv(rows))
+}
+
+/// `cases.csv`: one row per case, its winning tone, level, crossings and linear tones.
+pub fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
+    let mut s = String::from(
+        "case,dominant_hz,axial_rms_m_s,radial_rms_m_s,limit_cycle,spl_db,spl_dba,predicted,grew,grew_hz,state,linear_hz,linear_growth_per_s\n",
+    );
+    for (c, r) in rows {
+        let t = r.dominant_tone;
+        let grew: Vec<String> = r
+            .crossings
+            .iter()
+            .filter(|x| x.grew)
+            .map(|x| format!("{:.1}", x.frequency_hz))
+            .collect();
+        let list = |f: fn(&squeal_time::LinearTone) -> f64| {
+            let v: Vec<String> = r
+                .linear_tones
+                .iter()
+                .map(|l| format!("{:.2}", f(l)))
+                .collect();
+            v.join(";")
+        };
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{:.2},{:.2},{},{},{},{},{},{}",
+            c.index().map_or("nominal".to_owned(), |c| c.to_string()),
+            t.map_or(String::new(), |t| format!("{:.2}", t.frequency_hz)),
+            t.map_or(String::new(), |t| format!("{:e}", t.axial_rms_m_s)),
+            t.map_or(String::new(), |t| format!("{:e}", t.radial_rms_m_s)),
+            t.map_or(String::new(), |t| t.limit_cycle.to_string()),
+            r.sound.spl_db,
+            r.sound.spl_dba,
+            r.crossings.len(),
+            grew.len(),
+            grew.join(";"),
+            t.map_or(String::new(), |t| t.state.to_string()),
+            list(|l| l.frequency_hz),
+            list(|l| l.growth_rate_per_s)
+        );
+    }
+    s
+}
