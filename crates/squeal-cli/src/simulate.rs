@@ -240,13 +240,18 @@ pub fn analysis_csv(
 /// Writes the files of one case into its folder of `set`: `time_history.csv`,
 /// `spectrum.csv`, `spectrogram.csv`, `sound.csv`, `summary.json`, and with `figures` the
 /// time history and the spectrograms.
-pub fn write_case(set: &mut ResultSet, setup: &Setup, run: &CaseRun, figures: bool) -> Result<()> {
+pub fn write_case(
+    set: &mut ResultSet,
+    report_params: &ReportParams,
+    run: &CaseRun,
+    figures: bool,
+) -> Result<()> {
     let label = &run.label;
     set.write_csv(
         &format!("{label}/time_history.csv"),
         &time_history_csv(&run.simulation)?,
     )?;
-    for (name, text) in analysis_csv(&run.simulation, &setup.report_params)? {
+    for (name, text) in analysis_csv(&run.simulation, report_params)? {
         set.write_csv(&format!("{label}/{name}"), &text)?;
     }
     set.write_json(&format!("{label}/summary.json"), &run.summary)?;

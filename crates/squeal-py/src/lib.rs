@@ -21,12 +21,14 @@ mod fe_model;
 mod loci;
 mod mobility;
 mod scenario;
+mod simulate;
 mod sweep;
 
 use pyo3::prelude::*;
 
 /// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci`,
-/// `DampingResult`, `damping`, `wheel_fe` and `ScenarioError`.
+/// `DampingResult`, `damping`, `wheel_fe`, `SimulationResult`, `simulate` and
+/// `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
@@ -40,5 +42,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<damping::DampingResult>()?;
     m.add_function(wrap_pyfunction!(damping::damping, m)?)?;
     m.add_function(wrap_pyfunction!(fe_model::wheel_fe, m)?)?;
+    m.add_class::<simulate::SimulationResult>()?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     Ok(())
 }

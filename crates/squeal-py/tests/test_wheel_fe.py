@@ -31,3 +31,30 @@ def test_max_hz_is_range_checked(root):
     with pytest.raises(squeal.ScenarioError) as e:
         squeal.wheel_fe(SECTION, max_hz=0.0)
     assert e.value.path == "max_hz" and e.value.allowed == "(0, 1e6] Hz"
+
+
+@pytest.mark.parametrize(
+    "part, key, value, allowed",
+    [
+        ("mesh", "element_size_mm", -1.0, "a finite number in (0, 10000]"),
+        ("contact_point", "z_mm", 1e5, "a finite number in [-10000, 10000]"),
+        ("geometry", "bogus", 1.0, None),
+    ],
+)
+def test_a_bad_section_names_its_field_and_range_as_the_command_line(
+    root, tmp_path, squeal_bin, part, key, value, allowed
+):
+    section = json.loads((root / SECTION).read_text())
+    section[part][key] = value
+    bad = tmp_path / "section.json"
+    bad.write_text(json.dumps(section))
+    with pytest.raises(squeal.ScenarioError) as e:
+        squeal.wheel_fe(bad)
+    assert e.value.path == f"{part}.{key}"
+    assert e.value.allowed == allowed
+    import subprocess
+
+    out = subprocess.run([str(squeal_bin), "wheel-fe", str(bad), "--out", str(tmp_path / "w.json")],
+                         capture_output=True, text=True)
+    assert out.returncode != 0
+    assert str(e.value) in out.stderr

@@ -166,7 +166,7 @@ pub fn run(args: &Args) -> Result<()> {
         let run = simulate::run_case(&source, &setup, *case, &mut |done, _| {
             bar.set_position(base + done as u64)
         })?;
-        simulate::write_case(&mut set, &setup, &run, !args.no_figures)?;
+        simulate::write_case(&mut set, &setup.report_params, &run, !args.no_figures)?;
         rows.push((run.summary.case, run.summary.report));
     }
     bar.finish_and_clear();

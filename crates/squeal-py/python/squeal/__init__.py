@@ -30,6 +30,7 @@ __all__ = [
     "Record",
     "Scenario",
     "ScenarioError",
+    "SimulationResult",
     "SweepResult",
     "WheelFe",
     "__version__",
@@ -37,6 +38,7 @@ __all__ = [
     "damping",
     "loci",
     "mobility",
+    "simulate",
     "sweep",
     "wheel_fe",
 ]
@@ -250,7 +252,9 @@ class SweepResult:
 ProgressArg = Union[None, bool, Callable[[int, int], Any]]
 
 
-def _progress(progress: ProgressArg) -> "tuple[Optional[Callable[[int, int], Any]], Callable[[], None]]":
+def _progress(
+    progress: ProgressArg, unit: str = "case"
+) -> "tuple[Optional[Callable[[int, int], Any]], Callable[[], None]]":
     """The callback for ``progress`` and what closes it: a callable as given; ``True`` a
     tqdm bar when tqdm is installed (else nothing); ``None``/``False`` nothing."""
     if progress is None or progress is False:
@@ -265,7 +269,7 @@ def _progress(progress: ProgressArg) -> "tuple[Optional[Callable[[int, int], Any
         def update(done: int, total: int) -> None:
             nonlocal bar
             if bar is None:
-                bar = tqdm(total=total, unit="case")
+                bar = tqdm(total=total, unit=unit)
             bar.update(done - bar.n)
 
         return update, lambda: bar.close() if bar is not None else None
@@ -538,3 +542,135 @@ def wheel_fe(
         with open(os.fspath(section), encoding="utf-8") as f:
             text = f.read()
     return WheelFe(*_squeal.wheel_fe(text, max_hz))
+
+
+class SimulationResult:
+    """The result of :func:`simulate`: one case integrated in time, as ``squeal simulate``
+    computes it.
+
+    Every field of the case's ``summary.json`` (``squeal-simulate-case/1``) is an attribute
+    (``result.case``, ``result.drawn``, ``result.report.dominant_tone.frequency_hz``;
+    nested objects are :class:`Record`); ``summary`` is the whole record and
+    ``run_summary`` the run's ``summary.json`` (``squeal-simulate/1``: ``duration_s``,
+    ``time_step_s``, the case's row). ``label`` is the case's folder (``case-3``,
+    ``nominal``).
+
+    Time histories, float64 arrays over the ``n`` recorded samples (the columns of
+    ``time_history.csv``, exactly its numbers): ``time_s`` ``(n,)``; ``contacts``, the
+    active contacts' names; per contact ``normal_n`` ``(n, c)`` (N), ``tangential``
+    ``(n, c, 3)`` (F_x, F_y in N, M_z in N m, on the wheel), ``creepage`` ``(n, c, 3)``
+    (γ_x, γ_y, γ_sp in 1/m) and ``wheel_velocity`` ``(n, c, 4)`` (the dynamic wheel
+    velocity at the contact, contact frame x, y, z in m/s and spin in rad/s);
+    ``point0_velocity`` ``(n, 6)`` (wheel frame ``ux uy uz rx ry rz``, m/s and rad/s: uy
+    axial, uz radial); ``friction_power_w``, ``damping_power_w``, ``rail_power_w``,
+    ``wheel_energy_j``, ``hertz_energy_j`` ``(n,)``.
+
+    Analysis files as structured float64 arrays of their columns: ``spectrum``
+    (``spectrum.csv``), ``spectrogram`` (``spectrogram.csv``), ``sound`` (``sound.csv``).
+    """
+
+    def __init__(self, native: Any) -> None:
+        self._native = native
+        self.summary = Record(json.loads(native.summary_json()))
+        self.run_summary = Record(json.loads(native.run_summary_json()))
+        self.label = native.label
+        h = native.histories()
+        self.contacts = list(h["contacts"])
+        c = len(self.contacts)
+
+        def array(name: str, *shape: int) -> np.ndarray:
+            return np.frombuffer(h[name], dtype="<f8").reshape(-1, *shape).copy()
+
+        self.time_s = array("time_s")
+        self.normal_n = array("normal_n", c)
+        self.tangential = array("tangential", c, 3)
+        self.creepage = array("creepage", c, 3)
+        self.wheel_velocity = array("wheel_velocity", c, 4)
+        self.point0_velocity = array("point0_velocity", 6)
+        for name in (
+            "friction_power_w",
+            "damping_power_w",
+            "rail_power_w",
+            "wheel_energy_j",
+            "hertz_energy_j",
+        ):
+            setattr(self, name, array(name))
+        files = dict(native.analysis_csv())
+        self.spectrum = _structured(files["spectrum.csv"])
+        self.spectrogram = _structured(files["spectrogram.csv"])
+        self.sound = _structured(files["sound.csv"])
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self.summary, name)
+
+    def __dir__(self) -> Iterable[str]:
+        return sorted(set(super().__dir__()) | set(self.summary.keys()))
+
+    def save(
+        self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False, figures: bool = True
+    ) -> None:
+        """Writes the files of ``squeal simulate --case N --out dir`` (same code, same
+        files): the case's folder (``time_history.csv``, ``spectrum.csv``,
+        ``spectrogram.csv``, ``sound.csv``, ``summary.json``, the figures unless
+        ``figures=False``), ``summary.json``, ``cases.csv`` and ``manifest.json``. An
+        earlier result set in ``dir`` is replaced; a folder holding other files is refused
+        unless ``force``."""
+        self._native.save(os.fspath(dir), force, figures)
+
+    def __repr__(self) -> str:
+        tone = self.summary.report.dominant_tone
+        found = "no vibration" if tone is None else f"{tone.frequency_hz:.0f} Hz ({tone.state})"
+        return f"SimulationResult({self.label}: {len(self.time_s)} samples, {found})"
+
+
+def simulate(
+    scenario: Optional[Scenario] = None,
+    case: Optional[int] = None,
+    *,
+    seed: Optional[int] = None,
+    duration: float = 0.5,
+    time_step: Optional[float] = None,
+    linear: bool = False,
+    perturbation: float = 1e-4,
+    wheel_radius: float = 0.34,
+    receiver_distance: float = 7.5,
+    receiver_height: float = 1.2,
+    progress: ProgressArg = None,
+) -> SimulationResult:
+    """Case ``case`` of ``scenario`` (draws as in :func:`sweep` with ``seed``; None: the
+    nominal case) integrated in time with the nonlinear contact laws, as ``squeal simulate
+    --case``: which possible squeal frequencies grow, the winning tone, its amplitude and
+    the radiated sound.
+
+    ``duration`` (s, in (0, 1000]), ``time_step`` (s; default 1/(20 f_max), at most
+    1/(4 f_max)), ``linear`` (the loop's linearised contact law), ``perturbation`` (initial
+    contact velocity of each mode, m/s), ``wheel_radius``, ``receiver_distance``,
+    ``receiver_height`` (m, the radiation model) are the flags of ``squeal simulate``;
+    a value out of range raises :class:`ScenarioError` named as the argument.
+    ``progress(step, steps)`` is called on this thread (``True``: a tqdm bar).
+
+    The GIL is released while it computes. A simulation cannot be stopped half-way: Ctrl-C
+    (or an exception raised by ``progress``) is raised when it has finished.
+    """
+    if scenario is None:
+        scenario = Scenario()
+    callback, close = _progress(progress, unit="step")
+    try:
+        native = _squeal.simulate(
+            scenario._native,
+            case,
+            seed,
+            duration,
+            time_step,
+            linear,
+            perturbation,
+            wheel_radius,
+            receiver_distance,
+            receiver_height,
+            callback,
+        )
+    finally:
+        close()
+    return SimulationResult(native)

@@ -178,3 +178,71 @@ class WheelFe:
     rigid_body."""
 
 def wheel_fe(section: Union[dict, PathLike], *, max_hz: Optional[float] = None) -> WheelFe: ...
+
+class SimulationResult:
+    """The result of :func:`simulate`: the fields of the case's summary.json as attributes,
+    its time histories and analysis files as arrays, and :meth:`save`."""
+
+    summary: Record
+    """The case's summary.json (``squeal-simulate-case/1``)."""
+    run_summary: Record
+    """The run's summary.json (``squeal-simulate/1``)."""
+    label: str
+    """The case's folder: ``case-N`` or ``nominal``."""
+    contacts: "list[str]"
+    """The active contacts' names (the second axis of the per-contact arrays)."""
+    time_s: np.ndarray
+    """float64 (n,): time of each recorded sample, s."""
+    normal_n: np.ndarray
+    """float64 (n, c): normal load, N."""
+    tangential: np.ndarray
+    """float64 (n, c, 3): F_x, F_y (N) and M_z (N m) on the wheel."""
+    creepage: np.ndarray
+    """float64 (n, c, 3): γ_x, γ_y, γ_sp (1/m)."""
+    wheel_velocity: np.ndarray
+    """float64 (n, c, 4): dynamic wheel velocity at the contact, contact frame x, y, z
+    (m/s) and spin (rad/s)."""
+    point0_velocity: np.ndarray
+    """float64 (n, 6): wheel velocity at point 0, ux uy uz (m/s) rx ry rz (rad/s)."""
+    friction_power_w: np.ndarray
+    damping_power_w: np.ndarray
+    rail_power_w: np.ndarray
+    wheel_energy_j: np.ndarray
+    hertz_energy_j: np.ndarray
+    spectrum: np.ndarray
+    """spectrum.csv as a structured float64 array."""
+    spectrogram: np.ndarray
+    """spectrogram.csv as a structured float64 array."""
+    sound: np.ndarray
+    """sound.csv as a structured float64 array."""
+    # The summary.json fields (every field is an attribute; see docs/design.md).
+    schema: str
+    scenario: str
+    scenario_file: str
+    scenario_sha256: str
+    version: str
+    seed: int
+    case: Union[int, str]
+    drawn: list
+    contact_law: str
+    perturbation_m_s: float
+    files: Record
+    report: Record
+    def __getattr__(self, name: str) -> Any: ...
+    def save(self, dir: PathLike, *, force: bool = False, figures: bool = True) -> None: ...
+
+def simulate(
+    scenario: Optional[Scenario] = None,
+    case: Optional[int] = None,
+    *,
+    seed: Optional[int] = None,
+    duration: float = 0.5,
+    time_step: Optional[float] = None,
+    linear: bool = False,
+    perturbation: float = 1e-4,
+    wheel_radius: float = 0.34,
+    receiver_distance: float = 7.5,
+    receiver_height: float = 1.2,
+    progress: ProgressArg = None,
+) -> SimulationResult:
+    """One case integrated in time, as ``squeal simulate --case``."""
