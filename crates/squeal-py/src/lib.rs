@@ -4,7 +4,8 @@
 //! It computes nothing of its own: scenarios are read by `squeal_loop::scenario` through
 //! `squeal_cli::scenario_source`, sweeps run and their files are written by
 //! `squeal_cli::sweep`, the code behind `squeal sweep`, so that `SweepResult.save(dir)`
-//! writes the files the command line writes. The Python half (`python/squeal/__init__.py`)
+//! writes the files the command line writes (likewise `squeal_cli::simulate` behind
+//! `squeal simulate` and `SimulationResult.save(dir)`). The Python half (`python/squeal/__init__.py`)
 //! turns the JSON and CSV text handed over here into attributes and NumPy arrays.
 //!
 //! While a sweep runs the GIL is released: the cases run on a worker thread (and its rayon
