@@ -161,12 +161,13 @@ pub struct CaseRun {
 }
 
 /// Simulates case `case` (None: the nominal case) of `source`, calling `progress(step,
-/// steps)` as it goes.
+/// steps)` as it goes (every 1024 steps and after the last); the simulation stops with an
+/// error ([`TimeError::Stopped`]) when it returns `false`.
 pub fn run_case(
     source: &Source,
     setup: &Setup,
     case: Option<usize>,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<CaseRun> {
     let scenario = &source.scenario;
     let f = scenario.file.frequency_hz;
@@ -182,7 +183,7 @@ pub fn run_case(
     let analysis = analyse(&model, f.min, f.max, &scenario.analysis)?;
     let simulation = setup
         .time_domain
-        .simulate(&model, progress)
+        .simulate_while(&model, progress)
         .with_context(|| format!("{label}: simulating"))?;
     let report = simulation.report(&analysis.unstable, &setup.report_params)?;
     let summary = CaseSummary::new(

@@ -5,8 +5,8 @@
 //! `save(dir)`.
 //!
 //! The time steps run in the background ([`background::run`]), reporting progress per step;
-//! a simulation cannot be stopped half-way, so Ctrl-C or a raised progress callback is
-//! raised when it has finished.
+//! a raised progress callback or a `KeyboardInterrupt` stops the integration within 1024
+//! steps and raises (a stopped simulation has no result).
 
 use crate::background;
 use crate::errors::to_py;
@@ -155,13 +155,16 @@ pub fn simulate(
         .map_err(|e| to_py(&e))?;
     let steps = prepared.time_domain.steps();
     let run = background::run(py, progress.as_ref(), steps, |keep_going| {
-        // Every step is counted; the simulation itself runs to its end.
+        // Every step is counted; the simulation stops at its next report (within 1024
+        // steps) once `keep_going` says so.
         let mut counted = 0;
         run_case(&source, &prepared, case, &mut |done, _| {
+            let mut go = true;
             for _ in counted..done {
-                keep_going();
+                go = keep_going();
             }
             counted = counted.max(done);
+            go
         })
     })?;
     let rows = [(run.summary.case, run.summary.report.clone())];

@@ -5,6 +5,7 @@ and the analysis arrays those of ``spectrum.csv``, ``spectrogram.csv`` and ``sou
 exactly. A short duration keeps it fast."""
 
 import csv
+import time
 import json
 
 import numpy as np
@@ -155,3 +156,21 @@ def test_bad_arguments_name_the_argument(kwargs, path, allowed):
     if allowed is not None:
         assert e.value.allowed == allowed
     assert str(e.value).startswith(f"{path}: ")
+
+
+def test_a_raising_progress_callback_stops_the_integration():
+    # 5 s simulated would take several seconds of integration; the callback's exception
+    # stops it within 1024 steps of the next report.
+    seen = []
+
+    def stop(done, total):
+        seen.append((time.monotonic(), done, total))
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        squeal.simulate(case=CASE, duration=5.0, progress=stop)
+    stopped = time.monotonic()
+    assert len(seen) == 1
+    raised_at, done, total = seen[0]
+    assert done < total / 10
+    assert stopped - raised_at < 2.0

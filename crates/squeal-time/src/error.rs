@@ -46,6 +46,12 @@ pub enum TimeError {
         /// The tolerance.
         tolerance: f64,
     },
+    /// The caller stopped the simulation (its progress callback returned `false`).
+    #[error("the simulation was stopped at t = {time_s} s")]
+    Stopped {
+        /// Simulated time reached, s.
+        time_s: f64,
+    },
     /// A feature of the case that the time-domain model does not support.
     #[error("{field}: {message}")]
     Unsupported {

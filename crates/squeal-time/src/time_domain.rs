@@ -194,6 +194,19 @@ impl TimeDomain {
         case: &CaseModel,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Simulation> {
+        self.simulate_while(case, &mut |done, total| {
+            progress(done, total);
+            true
+        })
+    }
+
+    /// [`simulate`](Self::simulate), stopping with [`TimeError::Stopped`] when `progress`
+    /// returns `false` (it is called every 1024 steps and after the last).
+    pub fn simulate_while(
+        &self,
+        case: &CaseModel,
+        progress: &mut dyn FnMut(usize, usize) -> bool,
+    ) -> Result<Simulation> {
         let h = self.time_step_s;
         // The rail fit and the case's rail table both come from the scenario's track.
         if case.rigid_rail() != self.rail.is_none() {
@@ -225,11 +238,15 @@ impl TimeDomain {
             let t = n as f64 * h;
             stepper.step(t)?;
             recorder.record(n, t, &stepper);
-            if n % 1024 == 0 {
-                progress(n, steps);
+            if n % 1024 == 0 && !progress(n, steps) {
+                return Err(TimeError::Stopped { time_s: t });
             }
         }
-        progress(steps, steps);
+        if !progress(steps, steps) {
+            return Err(TimeError::Stopped {
+                time_s: steps as f64 * h,
+            });
+        }
         Ok(recorder.into_simulation(
             &stepper,
             case,

@@ -284,3 +284,59 @@ fn case_report_collects_the_outputs() {
             .starts_with("frequency_hz,axial_power_w")
     );
 }
+
+/// `simulate_while` reports as `simulate` does (every 1024 steps and after the last), stops
+/// at the first report its callback refuses, and otherwise gives `simulate`'s result.
+#[test]
+fn a_simulation_stops_when_its_progress_says_so() {
+    let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);
+    let s = load(&scenario(
+        vec![mode(1420.0, 2e-3, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0])],
+        vec![c],
+        [100.0, 5000.0],
+        rigid(),
+    ));
+    let (input, _) = s.nominal().unwrap();
+    let study = Study::new(&s).unwrap();
+    let model = study.model(&input).unwrap();
+    let td = TimeDomain::new(
+        &s,
+        SimulationParams {
+            duration_s: 0.05,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let steps = td.steps();
+    assert!(steps > 3 * 1024, "{steps}");
+    let mut calls = Vec::new();
+    let e = td
+        .simulate_while(&model, &mut |done, total| {
+            calls.push((done, total));
+            done < 2048
+        })
+        .unwrap_err();
+    assert_eq!(calls, vec![(1024, steps), (2048, steps)]);
+    match e {
+        TimeError::Stopped { time_s } => {
+            assert!(
+                (time_s - 2048.0 * td.time_step_s()).abs() <= 1e-12,
+                "{time_s}"
+            );
+        }
+        other => panic!("{other}"),
+    }
+    let mut calls = Vec::new();
+    let full = td
+        .simulate_while(&model, &mut |done, total| {
+            calls.push((done, total));
+            true
+        })
+        .unwrap();
+    let expected: Vec<(usize, usize)> = (1..=steps / 1024)
+        .map(|k| (1024 * k, steps))
+        .chain([(steps, steps)])
+        .collect();
+    assert_eq!(calls, expected);
+    assert!(full.samples == td.simulate(&model, &mut |_, _| {}).unwrap().samples);
+}

@@ -164,7 +164,8 @@ pub fn run(args: &Args) -> Result<()> {
     for (k, case) in cases.iter().enumerate() {
         let base = (k * steps) as u64;
         let run = simulate::run_case(&source, &setup, *case, &mut |done, _| {
-            bar.set_position(base + done as u64)
+            bar.set_position(base + done as u64);
+            true
         })?;
         simulate::write_case(&mut set, &setup.report_params, &run, !args.no_figures)?;
         rows.push((run.summary.case, run.summary.report));

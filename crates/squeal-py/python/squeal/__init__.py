@@ -651,8 +651,8 @@ def simulate(
     a value out of range raises :class:`ScenarioError` named as the argument.
     ``progress(step, steps)`` is called on this thread (``True``: a tqdm bar).
 
-    The GIL is released while it computes. A simulation cannot be stopped half-way: Ctrl-C
-    (or an exception raised by ``progress``) is raised when it has finished.
+    The GIL is released while it computes; Ctrl-C (or an exception raised by ``progress``)
+    stops the integration within 1024 time steps and raises (there is then no result).
     """
     if scenario is None:
         scenario = Scenario()
