@@ -5,8 +5,9 @@ and the analysis arrays those of ``spectrum.csv``, ``spectrogram.csv`` and ``sou
 exactly. A short duration keeps it fast."""
 
 import csv
-import time
 import json
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -30,13 +31,30 @@ def both(tmp_path_factory, squeal_bin):
         py = tmp_path_factory.mktemp("py")
         run_cli(squeal_bin, "simulate", SCENARIO, "--out", cli, "--case", CASE, "--seed", SEED,
                 "--duration", DURATION)
-        steps = []
-        result = squeal.simulate(squeal.Scenario(SCENARIO), CASE, seed=SEED, duration=DURATION,
-                                 progress=lambda done, total: steps.append((done, total)))
+        steps, out = [], {}
+        scenario = squeal.Scenario(SCENARIO)
+
+        def run():
+            out["result"] = squeal.simulate(
+                scenario, CASE, seed=SEED, duration=DURATION,
+                progress=lambda done, total: steps.append((done, total)))
+
+        # The simulation runs on another Python thread while this one keeps running Python:
+        # with the GIL held it would hardly tick.
+        thread = threading.Thread(target=run)
+        start = time.monotonic()
+        thread.start()
+        ticks = 0
+        while thread.is_alive():
+            ticks += 1
+            time.sleep(0.01)
+        thread.join()
+        seconds = time.monotonic() - start
+        result = out["result"]
         result.save(py, force=True)
     finally:
         os.chdir(here)
-    return cli, py, result, steps
+    return cli, py, result, steps, (ticks, seconds)
 
 
 def files(d):
@@ -44,7 +62,7 @@ def files(d):
 
 
 def test_save_writes_the_files_of_the_command_line(both):
-    cli, py, result, _ = both
+    cli, py, result, *_ = both
     assert files(cli) == files(py)
     label = f"case-{CASE}"
     assert result.label == label
@@ -65,7 +83,7 @@ def test_save_writes_the_files_of_the_command_line(both):
 
 
 def test_summaries_are_the_summary_files(both):
-    cli, _, result, _ = both
+    cli, _, result, *_ = both
     case = json.loads((cli / f"case-{CASE}" / "summary.json").read_text())
     assert result.summary.to_dict() == case
     assert result.run_summary.to_dict() == json.loads((cli / "summary.json").read_text())
@@ -82,7 +100,7 @@ def read_csv(path):
 
 
 def test_time_histories_are_the_columns_of_time_history_csv(both):
-    cli, _, r, _ = both
+    cli, _, r, *_ = both
     header, table = read_csv(cli / f"case-{CASE}" / "time_history.csv")
     col = {name: table[:, j] for j, name in enumerate(header)}
     n, c = len(r.time_s), len(r.contacts)
@@ -107,7 +125,7 @@ def test_time_histories_are_the_columns_of_time_history_csv(both):
 
 
 def test_shapes_and_dtypes(both):
-    _, _, r, _ = both
+    _, _, r, *_ = both
     n, c = len(r.time_s), len(r.contacts)
     shapes = {"time_s": (n,), "normal_n": (n, c), "tangential": (n, c, 3), "creepage": (n, c, 3),
               "wheel_velocity": (n, c, 4), "point0_velocity": (n, 6), "wheel_energy_j": (n,)}
@@ -121,7 +139,7 @@ def test_shapes_and_dtypes(both):
 
 @pytest.mark.parametrize("name", ["spectrum", "spectrogram", "sound"])
 def test_analysis_arrays_are_the_csv_files(both, name):
-    cli, _, r, _ = both
+    cli, _, r, *_ = both
     header, table = read_csv(cli / f"case-{CASE}" / f"{name}.csv")
     array = getattr(r, name)
     assert list(array.dtype.names) == header and len(array) == len(table)
@@ -131,7 +149,7 @@ def test_analysis_arrays_are_the_csv_files(both, name):
 
 
 def test_progress_counts_every_time_step(both):
-    _, _, r, steps = both
+    _, _, r, steps, _ = both
     total = r.run_summary.duration_s / r.run_summary.time_step_s
     assert steps and all(t == steps[0][1] for _, t in steps)
     assert steps[0][1] == pytest.approx(total, rel=1e-6)
@@ -156,6 +174,13 @@ def test_bad_arguments_name_the_argument(kwargs, path, allowed):
     if allowed is not None:
         assert e.value.allowed == allowed
     assert str(e.value).startswith(f"{path}: ")
+
+
+def test_the_gil_is_released_while_it_computes(both):
+    *_, (ticks, seconds) = both
+    # The run lasts seconds; with the GIL held through it this thread would tick about
+    # once (before and after), or once per callback poll (100 ms) at most.
+    assert seconds > 1.0 and ticks > max(10, seconds / 0.1), (ticks, seconds)
 
 
 def test_a_raising_progress_callback_stops_the_integration():
