@@ -24,27 +24,27 @@ fn a_weighting_matches_iec_61672_table() {
     }
 }
 
+/// One 1420 Hz mode with point-0 shape `shape` on one tread contact, rigid track.
+fn single_mode(shape: [f64; 6]) -> Scenario {
+    let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);
+    load(&scenario(
+        vec![mode(1420.0, 2e-3, shape)],
+        vec![c],
+        [100.0, 5000.0],
+        rigid(),
+    ))
+}
+
 /// The single-mode case of docs/design.md at twice the threshold, nonlinear, 0.8 s: a limit
 /// cycle at 1420 Hz.
 fn limit_cycle() -> (Scenario, Simulation) {
-    let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);
-    let probe = load(&scenario(
-        vec![mode(1420.0, 2e-3, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0])],
-        vec![c.clone()],
-        [100.0, 5000.0],
-        rigid(),
-    ));
+    let probe = single_mode([0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
     let (input, _) = probe.nominal().unwrap();
     let k = Study::new(&probe).unwrap().model(&input).unwrap().active()[0]
         .linearisation
         .k[1][1];
     let phi = (2.0 * 2.0 * 2e-3 * 2.0 * PI * 1420.0 / k).sqrt();
-    let s = load(&scenario(
-        vec![mode(1420.0, 2e-3, [0.0, phi, 0.02, 0.0, 0.0, 0.0])],
-        vec![c],
-        [100.0, 5000.0],
-        rigid(),
-    ));
+    let s = single_mode([0.0, phi, 0.02, 0.0, 0.0, 0.0]);
     let (input, _) = s.nominal().unwrap();
     let study = Study::new(&s).unwrap();
     let model = study.model(&input).unwrap();
@@ -289,13 +289,7 @@ fn case_report_collects_the_outputs() {
 /// at the first report its callback refuses, and otherwise gives `simulate`'s result.
 #[test]
 fn a_simulation_stops_when_its_progress_says_so() {
-    let c = contact("tread", [0.0; 3], 0.0, 20.0, [0.0, -0.05, 0.0], 0.05);
-    let s = load(&scenario(
-        vec![mode(1420.0, 2e-3, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0])],
-        vec![c],
-        [100.0, 5000.0],
-        rigid(),
-    ));
+    let s = single_mode([0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
     let (input, _) = s.nominal().unwrap();
     let study = Study::new(&s).unwrap();
     let model = study.model(&input).unwrap();

@@ -203,7 +203,22 @@ def _structured(text: str) -> np.ndarray:
     return out
 
 
-class SweepResult:
+class _RecordFields:
+    """A result whose record's fields (``summary.json``, ``damping.json``) are its
+    attributes too: the record is the attribute named by ``_record``."""
+
+    _record = "summary"
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_") or name == self._record:
+            raise AttributeError(name)
+        return getattr(getattr(self, self._record), name)
+
+    def __dir__(self) -> Iterable[str]:
+        return sorted(set(super().__dir__()) | set(getattr(self, self._record).keys()))
+
+
+class SweepResult(_RecordFields):
     """The result of :func:`sweep`.
 
     Every field of ``summary.json`` is an attribute (``result.cases_with_squeal``,
@@ -217,14 +232,6 @@ class SweepResult:
         self.summary = Record(json.loads(native.summary_json()))
         self.unstable = _structured(native.unstable_csv())
         self.cases = _structured(native.cases_csv())
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("_"):
-            raise AttributeError(name)
-        return getattr(self.summary, name)
-
-    def __dir__(self) -> Iterable[str]:
-        return sorted(set(super().__dir__()) | set(self.summary.keys()))
 
     def save(
         self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False, figures: bool = True
@@ -437,22 +444,16 @@ def loci(
     return Loci(_squeal.loci(scenario._native, case, min_hz, max_hz, points))
 
 
-class DampingResult:
+class DampingResult(_RecordFields):
     """The result of :func:`damping`: every field of ``damping.json`` as an attribute
     (``result.before``, ``result.after``, ``result.multipliers``; ``report`` is the whole
     record), and :meth:`save`."""
 
+    _record = "report"
+
     def __init__(self, native: Any) -> None:
         self._native = native
         self.report = Record(json.loads(native.report_json()))
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("_"):
-            raise AttributeError(name)
-        return getattr(self.report, name)
-
-    def __dir__(self) -> Iterable[str]:
-        return sorted(set(super().__dir__()) | set(self.report.keys()))
 
     def save(self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False) -> None:
         """Writes the files of ``squeal damping --out dir``: ``damping.json`` and
@@ -544,7 +545,7 @@ def wheel_fe(
     return WheelFe(*_squeal.wheel_fe(text, max_hz))
 
 
-class SimulationResult:
+class SimulationResult(_RecordFields):
     """The result of :func:`simulate`: one case integrated in time, as ``squeal simulate``
     computes it.
 
@@ -599,14 +600,6 @@ class SimulationResult:
         self.spectrum = _structured(files["spectrum.csv"])
         self.spectrogram = _structured(files["spectrogram.csv"])
         self.sound = _structured(files["sound.csv"])
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("_"):
-            raise AttributeError(name)
-        return getattr(self.summary, name)
-
-    def __dir__(self) -> Iterable[str]:
-        return sorted(set(super().__dir__()) | set(self.summary.keys()))
 
     def save(
         self, dir: Union[str, "os.PathLike[str]"], *, force: bool = False, figures: bool = True
