@@ -2,6 +2,7 @@
 binary the package's results are compared with (``SQUEAL_BIN``, default
 ``target/release/squeal``, which ``cargo xtask test`` builds first)."""
 
+import contextlib
 import os
 import pathlib
 import subprocess
@@ -31,3 +32,15 @@ def run_cli(squeal_bin, *args):
     out = subprocess.run([str(squeal_bin), *map(str, args)], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     return out
+
+
+@contextlib.contextmanager
+def in_root():
+    """The repository root as the current folder (for module-scoped fixtures, which cannot
+    use ``root``), the previous one restored after."""
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        yield ROOT
+    finally:
+        os.chdir(here)

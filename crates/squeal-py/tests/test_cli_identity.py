@@ -10,27 +10,19 @@ import numpy as np
 import pytest
 import squeal
 
-from conftest import SCENARIO, run_cli
+from conftest import SCENARIO, in_root, run_cli
 
 CASES, SEED = 12, 5
 
 
 @pytest.fixture(scope="module")
 def both(tmp_path_factory, squeal_bin):
-    import os
-
-    from conftest import ROOT
-
-    here = os.getcwd()
-    os.chdir(ROOT)
-    try:
+    with in_root():
         cli = tmp_path_factory.mktemp("cli")
         py = tmp_path_factory.mktemp("py")
         run_cli(squeal_bin, "sweep", SCENARIO, "--out", cli, "--cases", CASES, "--seed", SEED)
         result = squeal.sweep(squeal.Scenario(SCENARIO), cases=CASES, seed=SEED)
         result.save(py, force=True)
-    finally:
-        os.chdir(here)
     return cli, py, result
 
 

@@ -13,20 +13,14 @@ import numpy as np
 import pytest
 import squeal
 
-from conftest import SCENARIO, run_cli
+from conftest import SCENARIO, in_root, run_cli
 
 CASE, SEED, DURATION = 3, 2, 0.05
 
 
 @pytest.fixture(scope="module")
 def both(tmp_path_factory, squeal_bin):
-    import os
-
-    from conftest import ROOT
-
-    here = os.getcwd()
-    os.chdir(ROOT)
-    try:
+    with in_root():
         cli = tmp_path_factory.mktemp("cli")
         py = tmp_path_factory.mktemp("py")
         run_cli(squeal_bin, "simulate", SCENARIO, "--out", cli, "--case", CASE, "--seed", SEED,
@@ -52,8 +46,6 @@ def both(tmp_path_factory, squeal_bin):
         seconds = time.monotonic() - start
         result = out["result"]
         result.save(py, force=True)
-    finally:
-        os.chdir(here)
     return cli, py, result, steps, (ticks, seconds)
 
 
