@@ -41,7 +41,7 @@ pub struct Args {
     #[arg(long)]
     seed: Option<u64>,
     /// Simulated time per case, s, in (0, 1000] and at most 1e9 time steps.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = simulate::Options::default().duration_s)]
     duration: f64,
     /// Time step, s (default: 1/(20 f_max) with the scenario's frequency_hz.max); at most
     /// 1/(4 f_max) (and 0.01 s), so that the highest frequency analysed is resolved.
@@ -51,16 +51,16 @@ pub struct Args {
     #[arg(long)]
     linear: bool,
     /// Initial contact velocity of each mode, m/s.
-    #[arg(long, default_value_t = 1e-4)]
+    #[arg(long, default_value_t = simulate::Options::default().perturbation_m_s)]
     perturbation: f64,
     /// Wheel radius for the radiation model, m.
-    #[arg(long, default_value_t = 0.34)]
+    #[arg(long, default_value_t = simulate::Options::default().wheel_radius_m)]
     wheel_radius: f64,
     /// Receiver distance from the wheel, m.
-    #[arg(long, default_value_t = 7.5)]
+    #[arg(long, default_value_t = simulate::Options::default().receiver_distance_m)]
     receiver_distance: f64,
     /// Receiver height above the rail head, m.
-    #[arg(long, default_value_t = 1.2)]
+    #[arg(long, default_value_t = simulate::Options::default().receiver_height_m)]
     receiver_height: f64,
     /// Skip the figures.
     #[arg(long)]
