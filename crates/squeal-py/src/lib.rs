@@ -4,7 +4,8 @@
 //! It computes nothing of its own: scenarios are read by `squeal_loop::scenario` through
 //! `squeal_cli::scenario_source`, sweeps run and their files are written by
 //! `squeal_cli::sweep`, the code behind `squeal sweep`, so that `SweepResult.save(dir)`
-//! writes the files the command line writes. The Python half (`python/squeal/__init__.py`)
+//! writes the files the command line writes (likewise `squeal_cli::simulate` behind
+//! `squeal simulate` and `SimulationResult.save(dir)`). The Python half (`python/squeal/__init__.py`)
 //! turns the JSON and CSV text handed over here into attributes and NumPy arrays.
 //!
 //! While a sweep runs the GIL is released: the cases run on a worker thread (and its rayon
@@ -21,12 +22,14 @@ mod fe_model;
 mod loci;
 mod mobility;
 mod scenario;
+mod simulate;
 mod sweep;
 
 use pyo3::prelude::*;
 
 /// The native module: `Scenario`, `SweepResult`, `sweep`, `creep`, `mobility`, `loci`,
-/// `DampingResult`, `damping`, `wheel_fe` and `ScenarioError`.
+/// `DampingResult`, `damping`, `wheel_fe`, `SimulationResult`, `simulate` and
+/// `ScenarioError`.
 #[pymodule]
 fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
@@ -40,5 +43,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<damping::DampingResult>()?;
     m.add_function(wrap_pyfunction!(damping::damping, m)?)?;
     m.add_function(wrap_pyfunction!(fe_model::wheel_fe, m)?)?;
+    m.add_class::<simulate::SimulationResult>()?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     Ok(())
 }
