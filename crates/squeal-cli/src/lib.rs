@@ -5,6 +5,8 @@
 //!   curve), with the provenance every result records;
 //! - [`sweep`]: the Monte Carlo of a scenario and its result files (`summary.json`,
 //!   `unstable.csv`, `cases.csv`, figures);
+//! - [`shard`]: a sweep split over machines (`sweep --shard K/N`) and put back together
+//!   (`squeal merge`);
 //! - [`result_set`]: files that land whole, with their `manifest.json`;
 //! - [`plots`]: the figure inputs handed to `squeal-figures`;
 //! - [`creep`]: one contact's record (`squeal creep`);
@@ -30,6 +32,7 @@ pub mod plots;
 pub mod provenance;
 pub mod result_set;
 pub mod scenario_source;
+pub mod shard;
 pub mod sweep;
 
 /// An error on one line (how the program prints it): the chain of contexts, innermost last. A cause whose text the message before it

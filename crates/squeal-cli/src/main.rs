@@ -12,7 +12,7 @@ mod stdout;
 use squeal_cli::one_line;
 use squeal_cli::{
     creep, damping, fe_wheel, finite, flags, input, loci, mobility, plots, provenance, result_set,
-    scenario_source, sweep,
+    scenario_source, shard, sweep,
 };
 
 use clap::{Parser, Subcommand};
@@ -37,6 +37,10 @@ enum Command {
     /// The Monte Carlo of a scenario: possible squeal frequencies of every case (main job).
     #[command(allow_negative_numbers = true)]
     Sweep(commands::sweep::Args),
+    /// Puts the shards of a sweep (`sweep --shard K/N`) together: the result set of the
+    /// whole run.
+    #[command(allow_negative_numbers = true)]
+    Merge(commands::merge::Args),
     /// Wheel, rail, contact and total mobilities of the nominal case, as CSV.
     #[command(allow_negative_numbers = true)]
     Mobility(commands::mobility::Args),
@@ -85,6 +89,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Creep(args) => commands::creep::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Merge(args) => commands::merge::run(&args),
         Command::Mobility(args) => commands::mobility::run(&args),
         Command::Validate(args) => commands::validate::run(&args),
         Command::Schema(args) => commands::schema::run(&args),

@@ -75,8 +75,11 @@ pub struct Source {
     pub scenario: Scenario,
     /// The scenario text as read (for the built-in scenario: scenario and wheel files).
     pub text: String,
-    /// The file name, `-`, or `built-in: ...`.
+    /// The file name, `-`, or [`BUILT_IN_ORIGIN`].
     pub origin: String,
+    /// The absolute folder that the scenario's relative paths (e.g. the wheel model) are
+    /// read from (what [`reload`] needs besides the text).
+    pub base: PathBuf,
 }
 
 impl Source {
@@ -118,6 +121,8 @@ impl Source {
 /// embedded in the program so that it runs from any folder.
 const BUILT_IN: &str = include_str!("../../../fixtures/curve18m/inner.json");
 const BUILT_IN_WHEEL: &str = include_str!("../../../fixtures/curve18m/wheel.json");
+/// The `scenario_file` that results made from the built-in scenario record.
+pub const BUILT_IN_ORIGIN: &str = "built-in: fixtures/curve18m/inner.json with wheel.json";
 
 /// Loads `path` (standard input for `-`, the built-in scenario for `None`) and applies the
 /// command-line overrides.
@@ -133,7 +138,7 @@ pub fn load(path: Option<&str>, seed: Option<u64>, cases: Option<usize>) -> Resu
         None => {
             let mut file = ScenarioFile::from_json(BUILT_IN)?;
             file.wheel.modal_model = ModalModelSpec::Inline(serde_json::from_str(BUILT_IN_WHEEL)?);
-            let origin = "built-in: fixtures/curve18m/inner.json with wheel.json".to_owned();
+            let origin = BUILT_IN_ORIGIN.to_owned();
             let text = format!("{BUILT_IN}{BUILT_IN_WHEEL}");
             resolve(file, text, origin, Path::new("."), seed, cases)
         }
@@ -172,5 +177,23 @@ fn resolve(
         scenario,
         text,
         origin,
+        base: std::path::absolute(base)?,
     })
+}
+
+/// The scenario of an earlier run again, from what its results kept: its `origin`, `text`
+/// and `base` folder ([`Source`]'s fields; the built-in scenario by its origin) with that
+/// run's `seed` and `cases`.
+pub fn reload(origin: &str, text: &str, base: &Path, seed: u64, cases: usize) -> Result<Source> {
+    if origin == BUILT_IN_ORIGIN {
+        load(None, Some(seed), Some(cases))
+    } else {
+        from_text(
+            text.to_owned(),
+            origin.to_owned(),
+            base,
+            Some(seed),
+            Some(cases),
+        )
+    }
 }

@@ -70,16 +70,33 @@ pub fn run(
     keep_going: &(dyn Fn() -> bool + Sync),
 ) -> Result<Sweep> {
     options.check()?;
-    let scenario = &source.scenario;
-    let records = study.run_while(scenario.file.cases, options.threads, keep_going)?;
+    let records = study.run_while(source.scenario.file.cases, options.threads, keep_going)?;
+    summarise(
+        source,
+        study,
+        records,
+        options,
+        start.elapsed().as_secs_f64(),
+    )
+}
+
+/// The [`Sweep`] of `records` (cases `0..n` of `source`, in order: a whole run's, or the
+/// merged records of its shards), its summary taking `elapsed_s` as the run's time.
+pub fn summarise(
+    source: &Source,
+    study: &Study,
+    records: Vec<CaseRecord>,
+    options: &Options,
+    elapsed_s: f64,
+) -> Result<Sweep> {
     let summary = StudySummary::new(
         source.provenance(StudySummary::SCHEMA),
-        scenario,
+        &source.scenario,
         study.rail_fit().map(|f| f.report()),
         &records,
         &options.tones,
         options.tone_tolerance,
-        start.elapsed().as_secs_f64(),
+        elapsed_s,
     );
     Ok(Sweep {
         records,

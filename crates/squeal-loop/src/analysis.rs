@@ -46,7 +46,7 @@ impl Default for AnalysisParams {
 }
 
 /// The wheel mode that dominates the response at a crossing.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModeParticipation {
     /// Index of the mode in the wheel model.
     pub index: usize,
@@ -57,7 +57,7 @@ pub struct ModeParticipation {
 }
 
 /// A possible squeal frequency.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct UnstableFrequency {
     /// Frequency, Hz.
     pub frequency_hz: f64,
@@ -75,7 +75,7 @@ pub struct UnstableFrequency {
 }
 
 /// What the analysis of one case found.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CaseAnalysis {
     /// Possible squeal frequencies, rising.
     pub unstable: Vec<UnstableFrequency>,

@@ -28,7 +28,7 @@ use faer::{Mat, Side};
 use std::f64::consts::PI;
 
 /// A closed-loop pole with positive frequency.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ClosedLoopPole {
     /// Damped natural frequency Im s / 2π, Hz.
     pub frequency_hz: f64,

@@ -21,8 +21,9 @@ use track_mobility::{RailFit, RailFitParams, RailMobilityTable, TableParams, Tra
 /// its stack (and the OS refuses a few thousand).
 pub const MAX_THREADS: usize = 256;
 
-/// What one case drew and found.
-#[derive(Debug, Clone)]
+/// What one case drew and found (serialisable: the per-case records of a shard of a sweep,
+/// `cases.jsonl`, from which the merge rebuilds the summary).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CaseRecord {
     /// Case index (0-based).
     pub index: usize,
@@ -196,7 +197,26 @@ impl<'s> Study<'s> {
         threads: Option<usize>,
         progress: &(dyn Fn() -> bool + Sync),
     ) -> Result<Vec<CaseRecord>> {
-        self.run_each(cases, threads, progress, &|i| self.run_case(i))
+        let records = self.run_each(cases, threads, progress, &|i| self.run_case(i))?;
+        some_case_succeeded(&records)?;
+        Ok(records)
+    }
+
+    /// The cases `cases` (a block of `0..n`, e.g. one shard of a run split over machines)
+    /// like [`Study::run_while`], record `i` for case `cases.start + i`; each record is the
+    /// one the whole run makes (case i depends only on the seed and i). Unlike a whole run,
+    /// a block whose every case failed is not an error here: whether the run failed is
+    /// decided over all its blocks ([`some_case_succeeded`]).
+    pub fn run_block(
+        &self,
+        cases: std::ops::Range<usize>,
+        threads: Option<usize>,
+        progress: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Vec<CaseRecord>> {
+        let first = cases.start;
+        self.run_each(cases.len(), threads, progress, &|i| {
+            self.run_case(first + i)
+        })
     }
 
     /// Runs the case at each point of `points` (one quantile per distribution leaf,
@@ -211,20 +231,19 @@ impl<'s> Study<'s> {
             progress();
             true
         };
-        self.run_each(
-            points.len(),
-            threads,
-            &go_on,
-            &|i| match self.scenario.case_at(&points[i]) {
-                Ok((input, drawn)) => self.analyse_input(i, &input, drawn),
-                Err(e) => failed_record(i, e.to_string()),
-            },
-        )
+        let records = self.run_each(points.len(), threads, &go_on, &|i| match self
+            .scenario
+            .case_at(&points[i])
+        {
+            Ok((input, drawn)) => self.analyse_input(i, &input, drawn),
+            Err(e) => failed_record(i, e.to_string()),
+        })?;
+        some_case_succeeded(&records)?;
+        Ok(records)
     }
 
     /// `case(i)` for `i` in `0..n` on `threads` threads, in order, after checking the threads
-    /// and the nominal case, while `progress` (called after each) says to go on; an error if
-    /// every case failed.
+    /// and the nominal case, while `progress` (called after each) says to go on.
     fn run_each(
         &self,
         n: usize,
@@ -261,7 +280,6 @@ impl<'s> Study<'s> {
             Some(r) if !stop.load(Ordering::Relaxed) => r,
             _ => return Err(LoopError::Stopped { cases: n }),
         };
-        some_case_succeeded(&records)?;
         Ok(records)
     }
 }
@@ -278,7 +296,7 @@ fn failed_record(index: usize, error: String) -> CaseRecord {
 
 /// A run in which every case failed is an error quoting the first failure (a sweep reporting
 /// "0 with possible squeal" would read as a quiet curve).
-fn some_case_succeeded(records: &[CaseRecord]) -> Result<()> {
+pub fn some_case_succeeded(records: &[CaseRecord]) -> Result<()> {
     match records.first().map(|r| &r.outcome) {
         Some(Err(first)) if records.iter().all(|r| r.outcome.is_err()) => Err(invalid(
             "cases",

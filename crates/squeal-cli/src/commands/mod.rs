@@ -3,6 +3,7 @@
 pub mod creep;
 pub mod damping;
 pub mod loci;
+pub mod merge;
 pub mod mobility;
 pub mod schema;
 pub mod sensitivity;

@@ -1,9 +1,13 @@
-//! `squeal sweep [SCENARIO] --out DIR`: the Monte Carlo of a scenario (the main job).
+//! `squeal sweep [SCENARIO] --out DIR [--shard K/N]`: the Monte Carlo of a scenario (the
+//! main job), or one shard of it.
 
+use crate::result_set::ResultSet;
+use crate::shard::{self, Shard};
 use crate::{progress, scenario_source, stdout, sweep};
 use anyhow::Result;
 use squeal_loop::{Study, StudySummary};
 use std::fmt::Write as _;
+use std::path::Path;
 use std::time::Instant;
 
 /// Arguments of `squeal sweep`.
@@ -23,6 +27,12 @@ pub struct Args {
     /// Skip the figures (Fig. 4 analogue and occurrence histogram, SVG and PNG).
     #[arg(long)]
     no_figures: bool,
+    /// Run only shard K of N (K from 0 to N - 1, N at most the number of cases): the
+    /// contiguous block of cases [K*cases/N, (K+1)*cases/N), written as a partial result set
+    /// (shard.json, cases.jsonl, no figures) for `squeal merge`. For a Slurm job array
+    /// `--array=0-(N-1)`: `--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
 }
 
 /// Runs the command.
@@ -34,7 +44,16 @@ pub fn run(args: &Args) -> Result<()> {
     };
     options.check()?;
     options.threads = args.draws.threads()?;
-    let (source, mut set) = args.input.open(args.draws.seed, args.draws.cases()?)?;
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
+    let source = scenario_source::load(
+        args.input.scenario.as_deref(),
+        args.draws.seed,
+        args.draws.cases()?,
+    )?;
+    if let Some(shard) = shard {
+        return run_shard(args, &source, shard, &options);
+    }
+    let mut set = args.input.results(&source)?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;
     let start = Instant::now();
@@ -45,18 +64,62 @@ pub fn run(args: &Args) -> Result<()> {
         true
     })?;
     bar.finish_and_clear();
-    let summary = &result.summary;
     sweep::write(&mut set, &source, &study, &result, !args.no_figures)?;
     set.finish()?;
+    report(&source, &result.summary, &args.input.out)
+}
+
+/// Runs one shard: its block of cases, written as `shard.json` and `cases.jsonl`.
+fn run_shard(
+    args: &Args,
+    source: &scenario_source::Source,
+    shard: Shard,
+    options: &sweep::Options,
+) -> Result<()> {
+    let cases = source.scenario.file.cases;
+    shard.check(cases)?;
+    let block = shard.cases(cases);
+    let mut set = ResultSet::folder(
+        &args.input.out,
+        args.input.force,
+        shard::manifest_provenance(source, shard, block.clone())?,
+    )?;
+    let start = Instant::now();
+    let study = Study::new(&source.scenario)?;
+    let bar = progress::bar(block.len() as u64, "cases");
+    let records = study.run_block(block.clone(), options.threads, &|| {
+        bar.inc(1);
+        true
+    })?;
+    bar.finish_and_clear();
+    let elapsed = start.elapsed().as_secs_f64();
+    shard::write(&mut set, source, shard, &records, options, elapsed)?;
+    set.finish()?;
+    stdout::note!(
+        "{}: shard {}/{}: cases {} to {} of {cases}, {elapsed:.2} s; results in {} (put the shards together with squeal merge)",
+        source.scenario.file.name,
+        shard.index,
+        shard.count,
+        block.start,
+        block.end - 1,
+        args.input.out.display()
+    );
+    Ok(())
+}
+
+/// The mode table on standard output and the one-line account on standard error of a
+/// finished sweep (or of the merge of its shards) whose results are in `out`.
+pub fn report(source: &scenario_source::Source, summary: &StudySummary, out: &Path) -> Result<()> {
+    let cases = summary.cases;
     let with_squeal = summary.cases_with_squeal;
     stdout::emit(&mode_table(summary))?;
     stdout::note!(
         "{}: {cases} cases, {with_squeal} with possible squeal ({:.0} %), {} unstable frequencies, {:.2} s; results in {}",
-        scenario.file.name,
+        source.scenario.file.name,
         100.0 * with_squeal as f64 / cases as f64,
         summary.unstable.len(),
         summary.elapsed_s,
-        args.input.out.display()
+        out.display()
     );
     Ok(())
 }

@@ -1,0 +1,63 @@
+//! `squeal merge DIR... --out DIR`: the shards of a sweep (`sweep --shard K/N`) put back
+//! together into the result set of the whole run (see [`crate::shard`]).
+
+use crate::commands::sweep::report;
+use crate::{shard, sweep};
+use anyhow::{Result, bail};
+use squeal_loop::Study;
+use std::path::PathBuf;
+
+/// Arguments of `squeal merge`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The shards' folders (each written by `squeal sweep --shard K/N`), every shard once, in
+    /// any order.
+    #[arg(required = true)]
+    shards: Vec<PathBuf>,
+    /// Output folder of the whole run's result set (created if needed; not a shard's
+    /// folder). An earlier result set in it is removed first; a non-empty folder without one
+    /// is refused unless --force.
+    #[arg(long)]
+    out: PathBuf,
+    /// Write into a non-empty output folder that holds no squeal result set (its other
+    /// files are kept, never deleted).
+    #[arg(long)]
+    force: bool,
+    /// Skip the figures (Fig. 4 analogue and occurrence histogram, SVG and PNG).
+    #[arg(long)]
+    no_figures: bool,
+}
+
+/// Runs the command.
+pub fn run(args: &Args) -> Result<()> {
+    let out = std::path::absolute(&args.out)?;
+    for dir in &args.shards {
+        if std::path::absolute(dir)? == out {
+            bail!(
+                "--out {}: is the shard folder {}; the merge would replace it, so choose another folder",
+                args.out.display(),
+                dir.display()
+            );
+        }
+    }
+    let parts = args
+        .shards
+        .iter()
+        .map(|d| shard::read(d))
+        .collect::<Result<Vec<_>>>()?;
+    let merged = shard::merge(parts)?;
+    let source = &merged.source;
+    squeal_loop::some_case_succeeded(&merged.records)?;
+    let study = Study::new(&source.scenario)?;
+    let result = sweep::summarise(
+        source,
+        &study,
+        merged.records,
+        &merged.options,
+        merged.elapsed_s,
+    )?;
+    let mut set = source.results(&args.out, args.force)?;
+    sweep::write(&mut set, source, &study, &result, !args.no_figures)?;
+    set.finish()?;
+    report(source, &result.summary, &args.out)
+}
