@@ -7,6 +7,7 @@
 //!   `unstable.csv`, `cases.csv`, figures);
 //! - [`shard`]: a sweep split over machines (`sweep --shard K/N`) and put back together
 //!   (`squeal merge`);
+//! - [`exact_json`]: JSON read back with every number bit for bit (the shards' records);
 //! - [`result_set`]: files that land whole, with their `manifest.json`;
 //! - [`plots`]: the figure inputs handed to `squeal-figures`;
 //! - [`creep`]: one contact's record (`squeal creep`);
@@ -21,6 +22,7 @@
 
 pub mod creep;
 pub mod damping;
+pub mod exact_json;
 pub mod fe_wheel;
 pub mod figure_provenance;
 pub mod finite;

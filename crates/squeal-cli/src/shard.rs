@@ -13,9 +13,9 @@
 //! and folder, the time taken) and `cases.jsonl` (one [`CaseRecord`] per line, in case
 //! order), with a `manifest.json` whose `shard` object repeats which shard it is. The
 //! records keep every number bit for bit: serde_json writes the shortest decimal that reads
-//! back as the same `f64` and, with its `float_roundtrip` feature (on in the workspace),
-//! reads it back correctly rounded, so the merged summary is computed from the very
-//! numbers of the whole run.
+//! back as the same `f64`, and the merge reads it back correctly rounded
+//! ([`crate::exact_json`]), so the merged summary is computed from the very numbers of the
+//! whole run.
 //!
 //! **Merge checks.** Every part must be a finished shard (its manifest present and its
 //! files matching it) of one run: the same scenario (name, file, SHA-256), program version
@@ -25,7 +25,7 @@
 use crate::result_set::{FileEntry, MANIFEST_SCHEMA, ResultSet};
 use crate::scenario_source::{self, Source};
 use crate::sweep::Options;
-use crate::{finite, provenance};
+use crate::{exact_json, finite, provenance};
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -178,6 +178,18 @@ fn cases_jsonl(records: &[CaseRecord]) -> Result<String> {
     Ok(text)
 }
 
+/// The records of `cases.jsonl`, every number bit for bit.
+fn read_records(text: &str) -> Result<Vec<CaseRecord>> {
+    text.lines()
+        .enumerate()
+        .map(|(line, l)| {
+            exact_json::parse(l)
+                .and_then(|v| Ok(serde_json::from_value(v)?))
+                .with_context(|| format!("line {}", line + 1))
+        })
+        .collect()
+}
+
 /// A finished shard read back.
 #[derive(Debug, Clone)]
 pub struct Part {
@@ -225,7 +237,8 @@ pub fn read(dir: &Path) -> Result<Part> {
     let shard_text = checked(SHARD_FILE)?;
     Provenance::from_json(&shard_text, SHARD_SCHEMA)
         .with_context(|| format!("{name}/{SHARD_FILE}"))?;
-    let record: ShardRecord = serde_json::from_str(&shard_text)
+    let record: ShardRecord = exact_json::parse(&shard_text)
+        .and_then(|v| Ok(serde_json::from_value(v)?))
         .with_context(|| format!("{name}/{SHARD_FILE}: not a {SHARD_SCHEMA} record"))?;
     let expected = record.shard.cases(record.cases);
     if record.case_range != [expected.start, expected.end] {
@@ -239,12 +252,8 @@ pub fn read(dir: &Path) -> Result<Part> {
             record.cases
         );
     }
-    let mut records = Vec::with_capacity(expected.len());
-    for (line, text) in checked(CASES_FILE)?.lines().enumerate() {
-        let r: CaseRecord = serde_json::from_str(text)
-            .with_context(|| format!("{name}/{CASES_FILE}: line {}", line + 1))?;
-        records.push(r);
-    }
+    let records =
+        read_records(&checked(CASES_FILE)?).with_context(|| format!("{name}/{CASES_FILE}"))?;
     let indices: Vec<usize> = records.iter().map(|r| r.index).collect();
     if !indices.iter().copied().eq(expected.clone()) {
         bail!(
@@ -443,7 +452,7 @@ mod tests {
 
     /// Every number of a record reads back bit for bit: arbitrary finite doubles (from a
     /// xorshift over their bit patterns, so all exponents and 17-digit mantissas occur),
-    /// which serde_json parses correctly rounded only with `float_roundtrip`.
+    /// which serde_json alone reads back wrong for some 30 % of them.
     #[test]
     fn records_read_back_bit_for_bit() {
         let mut state = 0x9e37_79b9_7f4a_7c15_u64;
@@ -491,12 +500,8 @@ mod tests {
                 outcome: Err("no Hertz ellipse".to_owned()),
             }))
             .collect();
-        let text = cases_jsonl(&records).unwrap();
-        let back: Vec<CaseRecord> = text
-            .lines()
-            .map(|l| serde_json::from_str(l).unwrap())
-            .collect();
-        // Bit for bit: compared as their JSON texts (Debug of f64 is also shortest-exact).
+        let back = read_records(&cases_jsonl(&records).unwrap()).unwrap();
+        // Bit for bit: Debug of an f64 is its shortest exact decimal, -0 included.
         assert_eq!(format!("{back:?}"), format!("{records:?}"));
     }
 }
