@@ -5,6 +5,9 @@
 //!   curve), with the provenance every result records;
 //! - [`sweep`]: the Monte Carlo of a scenario and its result files (`summary.json`,
 //!   `unstable.csv`, `cases.csv`, figures);
+//! - [`shard`]: a sweep split over machines (`sweep --shard K/N`) and put back together
+//!   (`squeal merge`);
+//! - [`exact_json`]: JSON read back with every number bit for bit (the shards' records);
 //! - [`result_set`]: files that land whole, with their `manifest.json`;
 //! - [`plots`]: the figure inputs handed to `squeal-figures`;
 //! - [`creep`]: one contact's record (`squeal creep`);
@@ -20,6 +23,7 @@
 
 pub mod creep;
 pub mod damping;
+pub mod exact_json;
 pub mod fe_wheel;
 pub mod figure_provenance;
 pub mod finite;
@@ -31,6 +35,7 @@ pub mod plots;
 pub mod provenance;
 pub mod result_set;
 pub mod scenario_source;
+pub mod shard;
 pub mod simulate;
 pub mod sweep;
 
