@@ -57,8 +57,13 @@ pub struct Damping {
     pub report: DampingReport,
 }
 
-/// Runs the study of `source`, calling `tick` after each case of every Monte Carlo.
-pub fn run(source: &Source, request: &Request, tick: &(dyn Fn() + Sync)) -> Result<Damping> {
+/// Runs the study of `source`, calling `tick` after each case of every Monte Carlo; the study
+/// stops (an error) once `tick` has returned `false`.
+pub fn run(
+    source: &Source,
+    request: &Request,
+    tick: &(dyn Fn() -> bool + Sync),
+) -> Result<Damping> {
     request.check()?;
     let scenario = &source.scenario;
     let cases = scenario.file.cases;

@@ -68,15 +68,17 @@ pub struct DampingOutcome {
     pub unreachable: Vec<(f64, f64)>,
 }
 
-/// Occurrence per mode of `scenario` over `cases` cases.
+/// Occurrence per mode of `scenario` over `cases` cases; `progress` is called after each
+/// case and returns whether to go on ([`Study::run_while`]: a study told to stop ends with
+/// [`crate::LoopError::Stopped`] before its next Monte Carlo).
 pub fn occurrence_per_mode(
     scenario: &Scenario,
     cases: usize,
     threads: Option<usize>,
-    progress: &(dyn Fn() + Sync),
+    progress: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<ModeOccurrence>> {
     let study = Study::new(scenario)?;
-    let records = study.run(cases, threads, progress)?;
+    let records = study.run_while(cases, threads, progress)?;
     let hz: Vec<f64> = scenario
         .wheel
         .modes()
@@ -98,7 +100,7 @@ pub fn apply_multipliers(
     cases: usize,
     multipliers: &[DampingMultiplier],
     threads: Option<usize>,
-    progress: &(dyn Fn() + Sync),
+    progress: &(dyn Fn() -> bool + Sync),
 ) -> Result<DampingOutcome> {
     let before = occurrence_per_mode(scenario, cases, threads, progress)?;
     let after = occurrence_per_mode(
@@ -122,7 +124,7 @@ pub fn search_multipliers(
     cases: usize,
     params: &SearchParams,
     threads: Option<usize>,
-    progress: &(dyn Fn() + Sync),
+    progress: &(dyn Fn() -> bool + Sync),
 ) -> Result<DampingOutcome> {
     MAX_FACTOR.check("max_factor", params.max_factor)?;
     TARGET.check("target", params.target)?;

@@ -2,8 +2,8 @@
 //! ([`crate::background`]), and its result (`DampingResult`): `damping.json` as JSON text and
 //! `save(dir)`.
 //!
-//! The study's Monte Carlos cannot be stopped half-way: Ctrl-C or a raised progress
-//! callback is raised when the study has finished.
+//! Ctrl-C or a raised progress callback stops the study: no further case starts, the cases
+//! under way finish, and the exception is raised.
 
 use crate::background;
 use crate::errors::to_py;
@@ -78,9 +78,7 @@ pub fn damping(
     let source = scenario.load(seed, cases).map_err(|e| to_py(&e))?;
     let steps = request.steps(source.scenario.file.cases);
     let damping = background::run(py, progress.as_ref(), steps, |keep_going| {
-        run(&source, &request, &|| {
-            keep_going();
-        })
+        run(&source, &request, keep_going)
     })?;
     Ok(DampingResult { source, damping })
 }

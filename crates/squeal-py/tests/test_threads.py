@@ -87,3 +87,19 @@ def test_ctrl_c_stops_a_long_run_with_keyboard_interrupt():
     finally:
         timer.cancel()
     assert time.perf_counter() - start < 30
+
+
+def test_an_exception_from_the_callback_stops_a_damping_search():
+    seen = []
+
+    def progress(done, total):
+        seen.append(done)
+        raise Enough
+
+    start = time.perf_counter()
+    with pytest.raises(Enough):
+        squeal.damping(squeal.Scenario(), search=True, threads=1, progress=progress)
+    assert len(seen) == 1
+    # A search runs some 37 Monte Carlos of 450 cases (minutes on one thread); stopping
+    # waits only for the case under way.
+    assert time.perf_counter() - start < 30

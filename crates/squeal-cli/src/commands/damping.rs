@@ -66,6 +66,7 @@ pub fn run(args: &Args) -> Result<()> {
     let tick = || {
         bar.inc_length(0);
         bar.inc(1);
+        true
     };
     let result = damping::run(&source, &request, &tick)?;
     bar.finish_and_clear();
