@@ -13,8 +13,9 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-/// What the environment needs to build the package and run its tests.
-const PIP_PACKAGES: [&str; 3] = ["maturin>=1.9,<2", "numpy", "pytest"];
+/// What the environment needs to build the package and run its tests (pandas, optional for
+/// users, so that `to_pandas()` is tested rather than skipped).
+const PIP_PACKAGES: [&str; 4] = ["maturin>=1.9,<2", "numpy", "pytest", "pandas"];
 
 /// Runs the Rust tests, then the Python suite.
 pub fn run(root: &Path) -> Result<()> {
