@@ -86,8 +86,15 @@ fn three_mode_wheel(damping: [f64; 3]) -> Vec<serde_json::Value> {
     ]
 }
 
-fn two_contacts() -> Vec<serde_json::Value> {
-    vec![tread(21.0), flange_back(3.0)]
+/// [`three_mode_wheel`] with the tread and flange-back contacts on a rigid rail, over
+/// 100–5000 Hz.
+fn three_modes_two_contacts_on_a_rigid_rail(damping: [f64; 3]) -> squeal_loop::scenario::Scenario {
+    load(&scenario(
+        three_mode_wheel(damping),
+        vec![tread(21.0), flange_back(3.0)],
+        [100.0, 5000.0],
+        rigid(),
+    ))
 }
 
 #[test]
@@ -98,12 +105,7 @@ fn two_contacts_three_modes_follow_the_dominant_closed_loop_pole() {
         ([1.5e-3, 4e-3, 3e-3], 0.3, 0.25),
         ([5e-3, 5e-3, 5e-3], 0.6, 0.4),
     ] {
-        let s = load(&scenario(
-            three_mode_wheel(damping),
-            two_contacts(),
-            [100.0, 5000.0],
-            rigid(),
-        ));
+        let s = three_modes_two_contacts_on_a_rigid_rail(damping);
         let (input, _) = s.nominal().unwrap();
         let study = Study::new(&s).unwrap();
         let model = study.model(&input).unwrap();
@@ -173,12 +175,7 @@ fn linear_phase_fit_finds_the_growing_closed_loop_poles() {
     // Tolerances: the scheme's error on the growth rate (≤ 0.2 %, above) and on the
     // frequency ((ωh)²/24 ≈ 3e-4 of the pole's damped frequency), times 2.5.
     for damping in [[1.5e-3, 4e-3, 3e-3], [5e-3, 5e-3, 5e-3]] {
-        let s = load(&scenario(
-            three_mode_wheel(damping),
-            two_contacts(),
-            [100.0, 5000.0],
-            rigid(),
-        ));
+        let s = three_modes_two_contacts_on_a_rigid_rail(damping);
         let (input, _) = s.nominal().unwrap();
         let study = Study::new(&s).unwrap();
         let model = study.model(&input).unwrap();
