@@ -31,11 +31,29 @@
 //! [`ROLL_TOLERANCE_RAD`], at most [`ROLL_ITERATIONS`] steps (an error otherwise), ends on
 //! a root; the height then closes both gaps.
 //!
+//! **Adaptive locus:** under yaw the locus on a steep face runs round the wheel fast: at
+//! `b = asin(-k tan d)` a profile sample's step in d moves it by `r db`, up to 91 mm between
+//! two 0.05 mm profile samples on the tram wheel's flange back at 86.7 degrees (y = -7 mm,
+//! psi = -10 mrad), and the surface between two such locus points dipped 45.6 um along the
+//! normal into the guard below the samples. Where two neighbouring samples' locus points
+//! are more than [`LOCUS_SPACING_M`] (0.1 mm, twice the profile sampling) apart, `n - 1`
+//! wheel points are inserted between them (each quantity linear between the two samples,
+//! as the refinement between samples interpolates), `n = ceil(chord / LOCUS_SPACING_M)`, at
+//! most [`LOCUS_INSERTIONS`] a wheel (an error otherwise). Between locus points `d` apart
+//! the normal gap dips below them by at most `k d^2 / 8` (k the largest relative normal
+//! curvature; 0.6 um for 1/(2 mm)): the surface search of tests/rest_position.rs finds at
+//! most 0.1 um. Without yaw (and wherever the chords are short already) nothing is inserted:
+//! the locus is the profile's samples, the results bit-identical to the unrefined locus.
+//! Every path (the rest roll, [`Wheelset::contacts_at`], [`Wheelset::overlap_runs_at`])
+//! searches the same refined locus; its sample indices are the locus's, not the profile's.
+//!
 //! **Every contact:** each local minimum of the gap along a wheel's locus that is at most
 //! the setup's `gap_tolerance` (the lowest one is at 0), two minima being separate contacts
 //! only when the gap rises by more than [`SEPARATION_M`] between them (the lower one of a
 //! pair that does not is kept). A minimum is refined between samples by a parabola through
 //! the gap at its sample and the two neighbours.
+
+use std::borrow::Cow;
 
 use crate::creepage::{Creepage, Motion, creepage};
 use crate::error::{GeometryError, check_range};
@@ -55,6 +73,12 @@ pub const ROLL_ITERATIONS: usize = 200;
 pub const OVERLAP_MARGIN: usize = 2;
 /// Rise of the gap between two minima that makes them separate contacts, m (1 um).
 pub const SEPARATION_M: f64 = 1e-6;
+/// Longest chord between neighbouring points of a yawed wheel's contact locus, m: where two
+/// neighbouring wheel samples' locus points lie farther apart, points of the wheel profile
+/// between them are inserted (module docs, "Adaptive locus").
+pub const LOCUS_SPACING_M: f64 = 0.1e-3;
+/// Cap on the points inserted into one wheel's contact locus at one pose.
+pub const LOCUS_INSERTIONS: usize = 100_000;
 
 /// Where the wheelset is relative to the centred position.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -255,27 +279,112 @@ impl SidePose {
     }
 }
 
-/// The gap of every wheel sample (infinite where there is no locus point or no rail).
-fn gaps(side: &PlacedSide, sp: &SidePose, how: RailInterpolation) -> Vec<f64> {
+/// A wheel's samples for one pose: the profile's, with points of the wheel profile inserted
+/// between two neighbours whose locus points lie more than [`LOCUS_SPACING_M`] apart (module
+/// docs, "Adaptive locus"). Borrowed where nothing is inserted (always without yaw).
+struct Locus<'a> {
+    side: &'a PlacedSide,
+    wheel: Cow<'a, [WheelPoint]>,
+    /// `[cos, tan]` of each point's profile angle.
+    trig: Cow<'a, [[f64; 2]]>,
+}
+
+impl<'a> Locus<'a> {
+    fn new(side: &'a PlacedSide, sp: &SidePose) -> Result<Self, GeometryError> {
+        let borrowed = Locus {
+            side,
+            wheel: Cow::Borrowed(&side.wheel),
+            trig: Cow::Borrowed(&side.wheel_trig),
+        };
+        // Without yaw the locus is the profile, its chords at most the profile sampling.
+        if sp.yaw == 0.0 {
+            return Ok(borrowed);
+        }
+        let w = &side.wheel;
+        let points: Vec<Option<[f64; 3]>> = (0..w.len())
+            .map(|k| {
+                let [c, t] = side.wheel_trig[k];
+                sp.locus_with(&w[k], c, t).map(|l| l.p)
+            })
+            .collect();
+        // Subdivisions of each interval k..k+1 (1: none).
+        let parts: Vec<usize> = points
+            .windows(2)
+            .map(|pq| match (pq[0], pq[1]) {
+                (Some(p), Some(q)) => {
+                    let d = [0, 1, 2].map(|i| q[i] - p[i]);
+                    let chord = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                    ((chord / LOCUS_SPACING_M).ceil() as usize).max(1)
+                }
+                _ => 1,
+            })
+            .collect();
+        let inserted: usize = parts.iter().map(|n| n - 1).sum();
+        if inserted == 0 {
+            return Ok(borrowed);
+        }
+        if inserted > LOCUS_INSERTIONS {
+            return Err(GeometryError::NoConvergence {
+                what: format!(
+                    "contact locus refinement ({inserted} points to insert at yaw {:.4} rad, roll {:.4} rad, over the cap)",
+                    sp.yaw, sp.roll
+                ),
+                iterations: LOCUS_INSERTIONS,
+            });
+        }
+        let mut wheel = Vec::with_capacity(w.len() + inserted);
+        for (k, &n) in parts.iter().enumerate() {
+            wheel.push(w[k]);
+            for i in 1..n {
+                wheel.push(between(&w[k], &w[k + 1], i as f64 / n as f64));
+            }
+        }
+        wheel.push(w[w.len() - 1]);
+        let trig = wheel
+            .iter()
+            .map(|p| [p.delta.cos(), p.delta.tan()])
+            .collect();
+        Ok(Locus {
+            side,
+            wheel: Cow::Owned(wheel),
+            trig: Cow::Owned(trig),
+        })
+    }
+
+    fn len(&self) -> usize {
+        self.wheel.len()
+    }
+}
+
+/// The wheel point at the fraction `f` from `a` to `b` (each quantity linear: the profile's
+/// chord, error `h^2 kappa / 8`, 6e-9 m for 0.05 mm samples on a 50 mm radius).
+fn between(a: &WheelPoint, b: &WheelPoint, f: f64) -> WheelPoint {
+    let lerp = |u: f64, v: f64| u + f * (v - u);
+    WheelPoint {
+        s: lerp(a.s, b.s),
+        r: lerp(a.r, b.r),
+        delta: lerp(a.delta, b.delta),
+        curvature: lerp(a.curvature, b.curvature),
+    }
+}
+
+/// The gap of every locus point (infinite where there is no locus point or no rail).
+fn gaps(locus: &Locus, sp: &SidePose, how: RailInterpolation) -> Vec<f64> {
     let mut hint = 0;
-    (0..side.wheel.len())
-        .map(|k| gap_of(side, sp, how, k, &mut hint))
+    (0..locus.len())
+        .map(|k| gap_of(locus, sp, how, k, &mut hint))
         .collect()
 }
 
-/// The gap of wheel sample `k` (infinite where there is none), the rail interval searched
+/// The gap of locus point `k` (infinite where there is none), the rail interval searched
 /// from `hint`.
-fn gap_of(
-    side: &PlacedSide,
-    sp: &SidePose,
-    how: RailInterpolation,
-    k: usize,
-    hint: &mut usize,
-) -> f64 {
-    let [cos_delta, tan_delta] = side.wheel_trig[k];
-    sp.locus_with(&side.wheel[k], cos_delta, tan_delta)
+fn gap_of(locus: &Locus, sp: &SidePose, how: RailInterpolation, k: usize, hint: &mut usize) -> f64 {
+    let [cos_delta, tan_delta] = locus.trig[k];
+    sp.locus_with(&locus.wheel[k], cos_delta, tan_delta)
         .and_then(|l| {
-            side.rail_near(l.p[1], how, hint)
+            locus
+                .side
+                .rail_near(l.p[1], how, hint)
                 .map(|rail| rail.z - l.p[2])
         })
         .unwrap_or(f64::INFINITY)
@@ -291,13 +400,13 @@ const COARSE_STRIDE: usize = 8;
 const COARSE_MARGIN_M: f64 = 2e-4;
 
 /// [`gaps`] where they can be at most `limit`: coarse-to-fine; infinite elsewhere.
-fn gaps_below(side: &PlacedSide, sp: &SidePose, how: RailInterpolation, limit: f64) -> Vec<f64> {
-    let n = side.wheel.len();
+fn gaps_below(locus: &Locus, sp: &SidePose, how: RailInterpolation, limit: f64) -> Vec<f64> {
+    let n = locus.len();
     let mut g = vec![f64::INFINITY; n];
     let mut hint = 0;
     let coarse: Vec<usize> = (0..n).step_by(COARSE_STRIDE).chain([n - 1]).collect();
     for &k in &coarse {
-        g[k] = gap_of(side, sp, how, k, &mut hint);
+        g[k] = gap_of(locus, sp, how, k, &mut hint);
     }
     let mut wanted = vec![false; n];
     for (j, &k) in coarse.iter().enumerate() {
@@ -307,7 +416,7 @@ fn gaps_below(side: &PlacedSide, sp: &SidePose, how: RailInterpolation, limit: f
                 .any(|&i| coarse.get(i).is_some_and(|&c| g[c].is_finite()));
         // The vertical gap's curvature grows as sec^3 of the profile angle: steep faces
         // (flanks, flange backs) are searched in full.
-        let steep = side.wheel_trig[k][1].abs() > 1.0;
+        let steep = locus.trig[k][1].abs() > 1.0;
         if g[k] <= limit + COARSE_MARGIN_M || near_edge || steep {
             let (lo, hi) = (
                 k.saturating_sub(COARSE_STRIDE),
@@ -318,7 +427,7 @@ fn gaps_below(side: &PlacedSide, sp: &SidePose, how: RailInterpolation, limit: f
     }
     for k in 0..n {
         if wanted[k] && k % COARSE_STRIDE != 0 && k != n - 1 {
-            g[k] = gap_of(side, sp, how, k, &mut hint);
+            g[k] = gap_of(locus, sp, how, k, &mut hint);
         }
     }
     g
@@ -346,10 +455,10 @@ fn refine(g: &[f64], k: usize) -> (f64, f64) {
 /// parabola's correction differs between such parts: on a steep flange back, whose gap is
 /// V-shaped over three samples, it is a quarter of a millimetre, and the bisection used to
 /// stop at that jump with one wheel overlapping its rail by up to half of it.)
-fn min_gap(side: &PlacedSide, sp: &SidePose) -> f64 {
-    gaps(side, sp, RailInterpolation::Linear)
+fn min_gap(side: &PlacedSide, sp: &SidePose) -> Result<f64, GeometryError> {
+    Ok(gaps(&Locus::new(side, sp)?, sp, RailInterpolation::Linear)
         .into_iter()
-        .fold(f64::INFINITY, f64::min)
+        .fold(f64::INFINITY, f64::min))
 }
 
 /// The ranges of a held wheelset ([`Wheelset::contacts_at`], [`Wheelset::overlap_runs_at`]).
@@ -387,6 +496,7 @@ impl Wheelset {
         let difference = |roll: f64| -> Result<f64, GeometryError> {
             let [l, r] = Side::BOTH
                 .map(|s| min_gap(&self.sides[index(s)], &SidePose::new(s, pose, roll, 0.0)));
+            let (l, r) = (l?, r?);
             if !l.is_finite() || !r.is_finite() {
                 let side = if l.is_finite() { "right" } else { "left" };
                 return Err(no_contact(format!(
@@ -421,13 +531,13 @@ impl Wheelset {
         let roll = 0.5 * (lo + hi);
         let [l, r] =
             Side::BOTH.map(|s| min_gap(&self.sides[index(s)], &SidePose::new(s, pose, roll, 0.0)));
-        let axle_z = 0.5 * (l + r);
-        let wheels = Side::BOTH.map(|s| self.side_contacts(s, pose, roll, axle_z, motion));
+        let axle_z = 0.5 * (l? + r?);
+        let [left, right] = Side::BOTH.map(|s| self.side_contacts(s, pose, roll, axle_z, motion));
         Ok(WheelsetContacts {
             pose: *pose,
             roll_rad: roll,
             axle_z_m: axle_z,
-            wheels,
+            wheels: [left?, right?],
         })
     }
 
@@ -447,7 +557,7 @@ impl Wheelset {
         check_placement(placement, motion)?;
         check_range("max_gap_m", max_gap_m, -0.01, 0.01)?;
         let (roll, axle_z) = (placement.roll_rad, placement.axle_z_m);
-        let wheels = Side::BOTH.map(|s| {
+        let [left, right] = Side::BOTH.map(|s| {
             let mut c = self.side_contacts_below(
                 s,
                 pose,
@@ -456,15 +566,15 @@ impl Wheelset {
                 motion,
                 |_| max_gap_m,
                 RailInterpolation::Hermite,
-            );
+            )?;
             c.retain(|c| c.gap_m <= max_gap_m);
-            c
+            Ok::<_, GeometryError>(c)
         });
         Ok(WheelsetContacts {
             pose: *pose,
             roll_rad: roll,
             axle_z_m: axle_z,
-            wheels,
+            wheels: [left?, right?],
         })
     }
 
@@ -475,7 +585,7 @@ impl Wheelset {
         roll: f64,
         axle_z: f64,
         motion: &Motion,
-    ) -> Vec<Contact> {
+    ) -> Result<Vec<Contact>, GeometryError> {
         // The lowest gap is zero up to the refinement's rounding (~1e-8 m): tolerances count
         // from it.
         let tol = self.setup.gap_tolerance_m;
@@ -487,11 +597,11 @@ impl Wheelset {
             motion,
             |lowest| lowest + tol,
             RailInterpolation::Linear,
-        );
+        )?;
         if let Some(first) = contacts.first().map(|c| c.gap_m) {
             contacts.retain(|c| c.gap_m - first <= tol);
         }
-        contacts
+        Ok(contacts)
     }
 
     /// The contacts of `side` at the local gap minima up to `limit(lowest gap)`, lowest gap
@@ -505,12 +615,12 @@ impl Wheelset {
         motion: &Motion,
         limit: impl Fn(f64) -> f64,
         how: RailInterpolation,
-    ) -> Vec<Contact> {
-        let placed = &self.sides[index(side)];
+    ) -> Result<Vec<Contact>, GeometryError> {
         let sp = SidePose::new(side, pose, roll, axle_z);
+        let locus = Locus::new(&self.sides[index(side)], &sp)?;
         let (g, limit) = match how {
             RailInterpolation::Linear => {
-                let g = gaps(placed, &sp, how);
+                let g = gaps(&locus, &sp, how);
                 let lowest = g.iter().copied().fold(f64::INFINITY, f64::min);
                 let limit = limit(lowest);
                 (g, limit)
@@ -518,7 +628,7 @@ impl Wheelset {
             // The elastic search's limit does not depend on the lowest gap.
             RailInterpolation::Hermite => {
                 let limit = limit(f64::NAN);
-                (gaps_below(placed, &sp, how, limit), limit)
+                (gaps_below(&locus, &sp, how, limit), limit)
             }
         };
         // Local minima (a plateau counts once, at its first sample).
@@ -548,10 +658,10 @@ impl Wheelset {
         }
         let mut contacts: Vec<Contact> = kept
             .into_iter()
-            .filter_map(|k| self.contact_at(side, placed, &sp, &g, k, motion, how))
+            .filter_map(|k| self.contact_at(side, &locus, &sp, &g, k, motion, how))
             .collect();
         contacts.sort_by(|a, b| a.gap_m.total_cmp(&b.gap_m));
-        contacts
+        Ok(contacts)
     }
 
     /// The wheelset held as in [`Wheelset::contacts_at`]: for each wheel every run of
@@ -569,14 +679,14 @@ impl Wheelset {
         check_placement(placement, motion)?;
         let (pose, roll, axle_z) = (&placement.pose, placement.roll_rad, placement.axle_z_m);
         let how = RailInterpolation::Hermite;
-        Ok(Side::BOTH.map(|side| {
-            let placed = &self.sides[index(side)];
+        let [left, right] = Side::BOTH.map(|side| {
             let sp = SidePose::new(side, pose, roll, axle_z);
-            let g = gaps_below(placed, &sp, how, 0.0);
+            let locus = Locus::new(&self.sides[index(side)], &sp)?;
+            let g = gaps_below(&locus, &sp, how, 0.0);
             let mut runs: Vec<Vec<Contact>> = Vec::new();
             let at = |k: usize| {
                 g[k].is_finite()
-                    .then(|| self.contact_near(side, placed, &sp, k, 0.0, g[k], motion, how))
+                    .then(|| self.contact_near(side, &locus, &sp, k, 0.0, g[k], motion, how))
                     .flatten()
             };
             let mut k = 0;
@@ -601,15 +711,16 @@ impl Wheelset {
                     runs.push(run);
                 }
             }
-            runs
-        }))
+            Ok::<_, GeometryError>(runs)
+        });
+        Ok([left?, right?])
     }
 
     /// The contact at the refined minimum near sample `k`.
     fn contact_at(
         &self,
         side: Side,
-        placed: &PlacedSide,
+        locus: &Locus,
         sp: &SidePose,
         g: &[f64],
         k: usize,
@@ -617,7 +728,7 @@ impl Wheelset {
         how: RailInterpolation,
     ) -> Option<Contact> {
         let (t, refined_gap) = refine(g, k);
-        let refined = self.contact_near(side, placed, sp, k, t, refined_gap, motion, how);
+        let refined = self.contact_near(side, locus, sp, k, t, refined_gap, motion, how);
         // The parabola assumes a gap smooth at the sample scale. On a steep face under yaw
         // (a flange back at 80-85 degrees, where the locus runs round the wheel by
         // millimetres a sample) the vertical gap is V-shaped over three samples and the
@@ -626,7 +737,7 @@ impl Wheelset {
         // sample, the lower of the two.
         match (how, refined) {
             (RailInterpolation::Linear, Some(c)) if c.gap_m > g[k] + SEPARATION_M => {
-                self.contact_near(side, placed, sp, k, 0.0, g[k], motion, how)
+                self.contact_near(side, locus, sp, k, 0.0, g[k], motion, how)
             }
             (_, refined) => refined,
         }
@@ -638,7 +749,7 @@ impl Wheelset {
     fn contact_near(
         &self,
         side: Side,
-        placed: &PlacedSide,
+        locus: &Locus,
         sp: &SidePose,
         k: usize,
         t: f64,
@@ -646,20 +757,13 @@ impl Wheelset {
         motion: &Motion,
         how: RailInterpolation,
     ) -> Option<Contact> {
-        let w = &placed.wheel;
+        let (placed, w) = (locus.side, &locus.wheel);
         let j = if t < 0.0 {
             k - 1
         } else {
             (k + 1).min(w.len() - 1)
         };
-        let f = t.abs();
-        let lerp = |a: f64, b: f64| a + f * (b - a);
-        let wp = WheelPoint {
-            s: lerp(w[k].s, w[j].s),
-            r: lerp(w[k].r, w[j].r),
-            delta: lerp(w[k].delta, w[j].delta),
-            curvature: lerp(w[k].curvature, w[j].curvature),
-        };
+        let wp = between(&w[k], &w[j], t.abs());
         let locus = sp.locus(&wp)?;
         let rail = placed.rail_interpolated(locus.p[1], how)?;
         let m = side.sign();
@@ -773,9 +877,9 @@ mod tests {
                 let rest = ws.contacts(&pose, &motion).unwrap();
                 for side in Side::BOTH {
                     let sp = SidePose::new(side, &pose, rest.roll_rad, rest.axle_z_m + 1e-4);
-                    let placed = &ws.sides[index(side)];
-                    let full = gaps(placed, &sp, RailInterpolation::Hermite);
-                    let coarse = gaps_below(placed, &sp, RailInterpolation::Hermite, 0.0);
+                    let locus = Locus::new(&ws.sides[index(side)], &sp).unwrap();
+                    let full = gaps(&locus, &sp, RailInterpolation::Hermite);
+                    let coarse = gaps_below(&locus, &sp, RailInterpolation::Hermite, 0.0);
                     for (f, c) in full.iter().zip(&coarse) {
                         if *f <= 0.0 {
                             overlaps += 1;

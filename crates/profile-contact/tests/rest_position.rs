@@ -43,9 +43,8 @@ fn both_wheels_touch_and_nothing_overlaps_across_the_flangeway() {
             let (lowered, raised) = (runs(TOUCH_M), runs(-TOUCH_M));
             for (i, side) in Side::BOTH.into_iter().enumerate() {
                 // The reported lowest contact does not stand off its rail: its gap is the
-                // refined one between samples, or the sample's where that is higher (it is
-                // lower where the gap dips between samples: on the yawed flange backs down
-                // to 42.5 um along the normal, docs/profile-contact.md "Limitations").
+                // refined one between samples, or the sample's where that is higher (the
+                // surface between the locus samples is checked by the test below).
                 let Some(c) = rest.wheel(side).first() else {
                     bad.push(format!("{pose:?} {side:?}: no contact"));
                     continue;
@@ -70,4 +69,137 @@ fn both_wheels_touch_and_nothing_overlaps_across_the_flangeway() {
         bad.len(),
         bad.join("\n")
     );
+}
+
+/// Tolerance on the surface's lowest point below the locus samples at rest, m along the
+/// normal. Between two locus points at most `LOCUS_SPACING_M` (0.1 mm) apart the normal gap
+/// dips below their chord by at most `k d^2 / 8`, k the largest relative normal curvature
+/// (the wheel's and the rail's transverse ones, at most 1/(2 mm) summed on the tram flange
+/// back and guard): 0.6 um; the search's own rail is the same chord as the rest search's.
+const DIP_M: f64 = 1e-6;
+
+/// The placed rail of `side` (its side frame), sorted samples (y, z), as the rest search
+/// places it (inclined, shifted, overhangs left out).
+fn placed_rail(ws: &Wheelset, side: Side) -> Vec<[f64; 2]> {
+    let (shift, inc) = (ws.rail_shift_m(side), ws.setup().rail_inclination_rad);
+    let mut out: Vec<[f64; 2]> = Vec::new();
+    for q in ws.profiles(side)[1].samples() {
+        let (y, z) = (
+            q.y_m * inc.cos() + q.z_m * inc.sin() + shift,
+            q.z_m * inc.cos() - q.y_m * inc.sin(),
+        );
+        if out.last().is_none_or(|p| y > p[0]) {
+            out.push([y, z]);
+        }
+    }
+    out
+}
+
+/// The rail's chord height and slope at `y`.
+fn rail_at(rail: &[[f64; 2]], y: f64) -> Option<(f64, f64)> {
+    if y < rail[0][0] || y > rail[rail.len() - 1][0] {
+        return None;
+    }
+    let i = rail.partition_point(|p| p[0] <= y).clamp(1, rail.len() - 1) - 1;
+    let (a, b) = (rail[i], rail[i + 1]);
+    let slope = (b[1] - a[1]) / (b[0] - a[0]);
+    Some((a[1] + (y - a[0]) * slope, slope))
+}
+
+/// Brute force over the wheel surface of `side` held at `rest`'s roll and height, without
+/// the contact locus: the wheel profile between its samples at 100 points each (its chord),
+/// within 1 mm of each reported contact on the wheel, and every angle round the wheel on a
+/// grid of 2 mrad from -0.35 to 0.35 rad, then golden-section search to 1e-10 rad about
+/// the grid's lowest point. Returns the lowest normal gap (the vertical one times the cosine
+/// of the rail's angle there), m.
+fn lowest_normal_gap(ws: &Wheelset, rest: &profile_contact::WheelsetContacts, side: Side) -> f64 {
+    let rail = placed_rail(ws, side);
+    let m = side.sign();
+    let (psi, phi) = (m * rest.pose.yaw_rad, m * rest.roll_rad);
+    let (cp, sp, cf, sf) = (psi.cos(), psi.sin(), phi.cos(), phi.sin());
+    let (w0, r0) = (ws.wheel_offset_m(side), ws.setup().nominal_rolling_radius_m);
+    let yc = m * rest.pose.lateral_m;
+    // Normal gap of the wheel point (s, r) at b round the wheel (R = Rz(psi) Rx(phi)).
+    let gap = |s: f64, r: f64, b: f64| -> f64 {
+        let body = [r * b.sin(), s, r * b.cos()];
+        let y = yc + sp * body[0] + cp * cf * body[1] - cp * sf * body[2];
+        let z = rest.axle_z_m + sf * body[1] + cf * body[2];
+        rail_at(&rail, y).map_or(f64::INFINITY, |(zr, slope)| (zr - z) / slope.hypot(1.0))
+    };
+    let wheel = ws.profiles(side)[0].samples();
+    let near = |y: f64| {
+        rest.wheel(side)
+            .iter()
+            .any(|c| (y - c.y_wheel_m).abs() <= 1e-3)
+    };
+    let mut lowest = f64::INFINITY;
+    for pair in wheel.windows(2) {
+        let (a, b) = (&pair[0], &pair[1]);
+        if !near(a.y_m) {
+            continue;
+        }
+        for i in 0..100 {
+            let f = i as f64 / 100.0;
+            let s = w0 + a.y_m + f * (b.y_m - a.y_m);
+            let r = r0 + a.z_m + f * (b.z_m - a.z_m);
+            let step = 2e-3;
+            let (mut best_b, mut best) = (0.0, f64::INFINITY);
+            for k in -175..=175 {
+                let g = gap(s, r, k as f64 * step);
+                if g < best {
+                    (best_b, best) = (k as f64 * step, g);
+                }
+            }
+            let (mut lo, mut hi) = (best_b - step, best_b + step);
+            let ratio = 0.5 * (5f64.sqrt() - 1.0);
+            while hi - lo > 1e-10 {
+                let (u, v) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+                if gap(s, r, u) < gap(s, r, v) {
+                    hi = v;
+                } else {
+                    lo = u;
+                }
+            }
+            lowest = lowest.min(best).min(gap(s, r, 0.5 * (lo + hi)));
+        }
+    }
+    lowest
+}
+
+/// At the rest roll and height no point of the wheel surface lies more than [`DIP_M`] along
+/// the normal inside its rail (a second method: a search over the surface, no locus), and
+/// each wheel touches (its lowest point is within [`DIP_M`] of the rail): the yawed flange
+/// backs on the guard, where the locus runs round the wheel by up to 91 mm from one profile
+/// sample to the next (y = -7 mm, psi = -10 mrad) and the surface dipped 34 um along the
+/// normal below the samples before the locus was refined there, and the flanges.
+#[test]
+fn the_surface_between_locus_samples_does_not_dip_into_the_rail() {
+    let ws = Wheelset::tram_60r2().unwrap();
+    let motion = Motion::free_rolling(3.0, 0.0, 0.34);
+    let mut bad = Vec::new();
+    for (y_mm, yaw_mrad) in [
+        (-7.0, -10.0),
+        (7.0, 10.0),
+        (-8.0, -10.0),
+        (-7.0, -20.0),
+        (-6.5, -20.0),
+        (-8.0, -20.0),
+        (6.15, 20.0),
+    ] {
+        let pose = Pose {
+            lateral_m: y_mm * 1e-3,
+            yaw_rad: yaw_mrad * 1e-3,
+        };
+        let rest = ws.contacts(&pose, &motion).unwrap();
+        for side in Side::BOTH {
+            let lowest = lowest_normal_gap(&ws, &rest, side);
+            if lowest.abs() > DIP_M {
+                bad.push(format!(
+                    "y {y_mm} mm, yaw {yaw_mrad} mrad, {side:?}: lowest normal gap {:.3} um",
+                    lowest * 1e6
+                ));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
