@@ -325,11 +325,13 @@ mod tests {
     }
     /// The leading wheelset where the default tram bogie's continuation to the 18 m curve
     /// stopped (22 % of the curve, issue 19: 6.18 mm out, 19.3 mrad yaw), moved out by
-    /// 20 um in 0.1 um steps, across the point where the inner wheel's flange back comes
-    /// onto the guard (a run of overlap appearing). Continuity measure: the largest change
-    /// of the wheelset's lateral force between neighbouring steps against the median
-    /// change, below 20 (the flange back's contact adds its stiffness, measured 7.8 times
-    /// the median step; the interpolant's overshoot made it appear with 21 kN: 744 times).
+    /// 20 um in 0.1 um steps from 6.1364 mm, across the point where the inner wheel's
+    /// flange back comes onto the guard (a run of overlap appearing; at 6.1464 mm on the
+    /// adaptive locus, 31 um earlier than on the samples alone). Continuity measure: the
+    /// largest change of the wheelset's lateral force between neighbouring steps against
+    /// the median change, below 20 (the flange back's contact adds its stiffness, measured
+    /// 3.0 times the median step; the interpolant's overshoot made it appear with 21 kN:
+    /// 744 times).
     #[test]
     fn guard_onset_scan_is_continuous() {
         let ws = common::tram_wheelset();
@@ -344,7 +346,7 @@ mod tests {
             .map(|i| {
                 let pl = Placement {
                     pose: Pose {
-                        lateral_m: 6.177e-3 + i as f64 * 1e-7,
+                        lateral_m: 6.1364e-3 + i as f64 * 1e-7,
                         yaw_rad: 0.019275,
                     },
                     roll_rad: -0.0013021,
