@@ -26,9 +26,16 @@ pub fn check_json<T: Serialize + ?Sized>(value: &T) -> Result<(), String> {
 /// The first cell of a CSV text (header line first, comma-separated, no quoted commas) that
 /// holds a non-finite number as Rust formats it (`NaN`, `inf`, `-inf`).
 pub fn check_csv(text: &str) -> Result<(), String> {
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    for (row, line) in lines.enumerate() {
+    let (header, rows) = text.split_once('\n').unwrap_or((text, ""));
+    let header: Vec<&str> = header.trim_end_matches('\r').split(',').collect();
+    check_csv_rows(&header, rows, 0)
+}
+
+/// [`check_csv`] of rows without their header (whose column names are `header`), the first
+/// of them row `first_row` (0-based) of the file: one piece of a CSV file written in pieces.
+pub fn check_csv_rows(header: &[&str], rows: &str, first_row: usize) -> Result<(), String> {
+    for (row, line) in rows.lines().enumerate() {
+        let row = first_row + row;
         for (col, cell) in line.split(',').enumerate() {
             let cell = cell.trim();
             if matches!(cell, "NaN" | "-NaN" | "inf" | "-inf" | "+inf") {

@@ -139,16 +139,20 @@ impl ResultSet {
         }
         self.journal(rel)?;
         write_atomically(&target, bytes)?;
-        let entry = FileEntry {
+        self.add_entry(FileEntry {
             path: rel.to_owned(),
             bytes: bytes.len() as u64,
             sha256: sha256_hex(bytes),
-        };
-        match self.files.iter_mut().find(|f| f.path == rel) {
+        });
+        Ok(())
+    }
+
+    /// Lists a written file in the manifest (replacing an earlier entry of the same path).
+    fn add_entry(&mut self, entry: FileEntry) {
+        match self.files.iter_mut().find(|f| f.path == entry.path) {
             Some(f) => *f = entry,
             None => self.files.push(entry),
         }
-        Ok(())
     }
 
     /// A staging base path for a file that another library writes itself (a figure, written
@@ -184,6 +188,57 @@ impl ResultSet {
     pub fn write_csv(&mut self, rel: &str, text: &str) -> Result<()> {
         finite::check_csv(text).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
         self.write(rel, text.as_bytes())
+    }
+
+    /// A CSV file of the set written in pieces ([`StreamedCsv::write`], e.g. beside the
+    /// computation that makes its rows), then landed by [`land`](Self::land): written to its
+    /// temporary name, checked for non-finite numbers and hashed as it goes, so that at the
+    /// end only the rename and the manifest entry remain. The same file, entry and checks as
+    /// [`write_csv`](Self::write_csv) of the whole text.
+    pub fn stream_csv(&self, rel: &str) -> Result<StreamedCsv> {
+        let target = self.path_of(rel)?;
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        self.journal(rel)?;
+        let tmp = temporary_name(&target);
+        let file =
+            std::fs::File::create(&tmp).with_context(|| format!("writing {}", target.display()))?;
+        Ok(StreamedCsv {
+            rel: rel.to_owned(),
+            target,
+            tmp,
+            file: Some(file),
+            hasher: sha2::Sha256::default(),
+            bytes: 0,
+            header: None,
+            rows: 0,
+        })
+    }
+
+    /// Renames a [`stream_csv`](Self::stream_csv) file into place and lists it in the
+    /// manifest.
+    pub fn land(&mut self, mut streamed: StreamedCsv) -> Result<()> {
+        let file = streamed
+            .file
+            .take()
+            .context("land: the file was not written")?;
+        let landed = file
+            .sync_data()
+            .and_then(|()| std::fs::rename(&streamed.tmp, &streamed.target));
+        if let Err(e) = landed {
+            let _ = std::fs::remove_file(&streamed.tmp);
+            return Err(e).with_context(|| format!("writing {}", streamed.target.display()));
+        }
+        use sha2::Digest as _;
+        let digest = std::mem::take(&mut streamed.hasher).finalize();
+        self.add_entry(FileEntry {
+            path: std::mem::take(&mut streamed.rel),
+            bytes: streamed.bytes,
+            sha256: digest.iter().map(|b| format!("{b:02x}")).collect(),
+        });
+        Ok(())
     }
 
     /// Ends the run: writes the manifest (last, atomically) and removes the journal.
@@ -310,6 +365,63 @@ impl ResultSet {
     }
 }
 
+/// A CSV file of a [`ResultSet`] being written in pieces ([`ResultSet::stream_csv`]). Dropped
+/// without being landed (an error, Ctrl-C), it removes its temporary file: nothing appears
+/// under the file's name.
+pub struct StreamedCsv {
+    rel: String,
+    target: PathBuf,
+    tmp: PathBuf,
+    file: Option<std::fs::File>,
+    hasher: sha2::Sha256,
+    bytes: u64,
+    /// The header's column names, once the first line is written.
+    header: Option<Vec<String>>,
+    /// Rows written after the header.
+    rows: usize,
+}
+
+impl StreamedCsv {
+    /// Appends `text`, whole lines (the header line first), refusing a non-finite number
+    /// with its row and column as [`ResultSet::write_csv`] does.
+    pub fn write(&mut self, text: &str) -> Result<()> {
+        let rows = match &self.header {
+            Some(_) => text,
+            None => {
+                let (header, rest) = text.split_once('\n').unwrap_or((text, ""));
+                self.header = Some(
+                    header
+                        .trim_end_matches('\r')
+                        .split(',')
+                        .map(str::to_owned)
+                        .collect(),
+                );
+                rest
+            }
+        };
+        let header: Vec<&str> = self.header.iter().flatten().map(String::as_str).collect();
+        finite::check_csv_rows(&header, rows, self.rows)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", self.rel))?;
+        self.rows += rows.lines().count();
+        let file = self.file.as_mut().context("write: the file was landed")?;
+        file.write_all(text.as_bytes())
+            .with_context(|| format!("writing {}", self.target.display()))?;
+        use sha2::Digest as _;
+        self.hasher.update(text.as_bytes());
+        self.bytes += text.len() as u64;
+        Ok(())
+    }
+}
+
+impl Drop for StreamedCsv {
+    fn drop(&mut self) {
+        if let Some(file) = self.file.take() {
+            drop(file);
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
 /// The journal of a set whose manifest is `manifest_name`.
 fn journal_name(manifest_name: &str) -> String {
     match manifest_name {
@@ -403,6 +515,58 @@ mod tests {
         );
         assert_eq!(files[1]["sha256"], sha256_hex(b"{}\n"));
         assert!(!d.join(JOURNAL).exists());
+    }
+
+    #[test]
+    fn a_streamed_csv_lands_as_the_whole_text_written_at_once() {
+        // The same text in three pieces (the header alone, then rows): the same file and
+        // the same manifest entry (size, SHA-256) as `write_csv` of the whole.
+        let text = "t,x\n0,1e0\n1,2.5e-3\n2,-4e1\n";
+        let d = scratch("streamed");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        let mut streamed = set.stream_csv("case-0/h.csv").unwrap();
+        for piece in ["t,x\n", "0,1e0\n1,2.5e-3\n", "2,-4e1\n"] {
+            streamed.write(piece).unwrap();
+        }
+        assert!(
+            !d.join("case-0/h.csv").exists(),
+            "visible before it is landed"
+        );
+        set.land(streamed).unwrap();
+        set.write_csv("whole.csv", text).unwrap();
+        set.finish().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(d.join("case-0/h.csv")).unwrap(),
+            text
+        );
+        let files = read_manifest(&d)["files"].clone();
+        assert_eq!(files[0]["path"], "case-0/h.csv");
+        assert_eq!(files[0]["bytes"], files[1]["bytes"]);
+        assert_eq!(files[0]["sha256"], files[1]["sha256"]);
+    }
+
+    #[test]
+    fn a_streamed_csv_refuses_nan_by_its_row_and_leaves_nothing_when_dropped() {
+        // A NaN in the second piece's second row is row 3 of the file, named as
+        // `check_csv` of the whole text names it; the dropped file leaves no trace.
+        let d = scratch("streamed-nan");
+        let set = ResultSet::folder(&d, false, provenance()).unwrap();
+        let mut streamed = set.stream_csv("h.csv").unwrap();
+        streamed.write("t,x\n0,1\n").unwrap();
+        let err = streamed.write("1,2\n2,NaN\n").unwrap_err().to_string();
+        let whole = finite::check_csv("t,x\n0,1\n1,2\n2,NaN\n").unwrap_err();
+        assert_eq!(err, format!("h.csv: {whole}"));
+        assert!(
+            whole.contains("row 3") && whole.contains("column x"),
+            "{whole}"
+        );
+        drop(streamed);
+        set.finish().unwrap();
+        let left: Vec<_> = std::fs::read_dir(&d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(left, ["manifest.json"]);
     }
 
     #[test]

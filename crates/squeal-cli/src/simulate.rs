@@ -8,13 +8,15 @@
 //! [`write_summary`] the files over all cases (`summary.json`, `cases.csv`).
 
 use crate::plots;
-use crate::result_set::ResultSet;
+use crate::result_set::{ResultSet, StreamedCsv};
 use crate::scenario_source::Source;
 use anyhow::{Context, Result};
-use squeal_loop::{Study, analyse};
+use squeal_loop::scenario::Drawn;
+use squeal_loop::{CaseAnalysis, CaseInput, CaseModel, Study, analyse};
 use squeal_time::{
-    CaseLabel, CaseReport, CaseSummary, ContactModel, RadiationParams, ReportParams,
-    SimulateSummary, Simulation, SimulationParams, Sound, SpectrogramParams, TimeDomain, TimeError,
+    CaseLabel, CaseReport, CaseSummary, ContactModel, LinearTone, ModalWindow, RadiationParams,
+    RecordedChunk, ReportParams, Sample, SimulateSummary, Simulation, SimulationParams, Sound,
+    SpectrogramParams, TimeDomain, TimeError, push_time_history_rows, time_history_header,
     write_spectra_csv,
 };
 use std::fmt::Write as _;
@@ -181,10 +183,7 @@ pub fn run_case(
 ) -> Result<CaseRun> {
     let scenario = &source.scenario;
     let f = scenario.file.frequency_hz;
-    let (input, drawn) = match case {
-        Some(c) => scenario.case(c)?,
-        None => scenario.nominal()?,
-    };
+    let (input, drawn) = case_input(source, case)?;
     let label = label(case);
     let model = setup
         .study
@@ -196,19 +195,42 @@ pub fn run_case(
         .simulate_while(&model, progress)
         .with_context(|| format!("{label}: simulating"))?;
     let (report, sound) = simulation.report_with_sound(&analysis.unstable, &setup.report_params)?;
+    Ok(case_run(
+        source, setup, case, &drawn, simulation, report, sound,
+    ))
+}
+
+/// The drawn input of case `case` (None: the nominal case) and its drawn values.
+fn case_input(source: &Source, case: Option<usize>) -> Result<(CaseInput, Vec<Drawn>)> {
+    Ok(match case {
+        Some(c) => source.scenario.case(c)?,
+        None => source.scenario.nominal()?,
+    })
+}
+
+/// The run of case `case` from its simulation and report.
+fn case_run(
+    source: &Source,
+    setup: &Setup,
+    case: Option<usize>,
+    drawn: &[Drawn],
+    simulation: Simulation,
+    report: CaseReport,
+    sound: Sound,
+) -> CaseRun {
     let summary = CaseSummary::new(
         source.provenance(CaseSummary::SCHEMA),
         CaseLabel::from(case),
-        &drawn,
+        drawn,
         setup.time_domain.params(),
         report,
     );
-    Ok(CaseRun {
-        label,
+    CaseRun {
+        label: label(case),
         simulation,
         summary,
         sound,
-    })
+    }
 }
 
 /// The CSV text that `write` produces.
@@ -238,6 +260,24 @@ fn analysis_files(
     report_params: &ReportParams,
     sound: &Sound,
 ) -> Result<Vec<(&'static str, String)>> {
+    let mut files = spectra_files(sim, report_params)?;
+    files.push(sound_file(report_params, sound)?);
+    Ok(files)
+}
+
+/// `sound.csv`: the line spectrum of `sound` up to 1.25 times the band's top.
+fn sound_file(report_params: &ReportParams, sound: &Sound) -> Result<(&'static str, String)> {
+    let f_max = report_params.band_hz[1];
+    let text = csv_text("sound.csv", |w| sound.write_csv(w, 1.25 * f_max))?;
+    Ok(("sound.csv", text))
+}
+
+/// `spectrum.csv` (the analysis window) and `spectrogram.csv`, up to 1.25 times the band's
+/// top, as (file name, text).
+fn spectra_files(
+    sim: &Simulation,
+    report_params: &ReportParams,
+) -> Result<Vec<(&'static str, String)>> {
     let f_max = report_params.band_hz[1];
     let (t0, t1) = sim.analysis_window();
     let (axial, radial) = sim.spectra(t0, t1);
@@ -249,11 +289,9 @@ fn analysis_files(
         ..SpectrogramParams::default()
     });
     let spectrogram = csv_text("spectrogram.csv", |w| sg.write_csv(w))?;
-    let sound = csv_text("sound.csv", |w| sound.write_csv(w, 1.25 * f_max))?;
     Ok(vec![
         ("spectrum.csv", spectrum),
         ("spectrogram.csv", spectrogram),
-        ("sound.csv", sound),
     ])
 }
 
@@ -279,7 +317,19 @@ pub fn write_case(
     });
     let history = history?;
     set.write_csv(&format!("{label}/time_history.csv"), &history)?;
-    for (name, text) in analysis? {
+    write_after_history(set, run, analysis?, figures)
+}
+
+/// The files of a case after `time_history.csv`: the `analysis` files, `summary.json` and
+/// with `figures` the figures.
+fn write_after_history(
+    set: &mut ResultSet,
+    run: &CaseRun,
+    analysis: Vec<(&'static str, String)>,
+    figures: bool,
+) -> Result<()> {
+    let label = &run.label;
+    for (name, text) in analysis {
         set.write_csv(&format!("{label}/{name}"), &text)?;
     }
     set.write_json(&format!("{label}/summary.json"), &run.summary)?;
@@ -287,6 +337,132 @@ pub fn write_case(
         plots::simulation(set, label, &run.simulation)?;
     }
     Ok(())
+}
+
+/// What is recorded during a case's stepping, for the work beside it.
+enum Recorded {
+    Samples(Vec<Sample>),
+    InitialWindow(ModalWindow),
+}
+
+/// What the work beside the stepping made: the frequency-domain analysis (the crossings),
+/// the linear phase's tones and `time_history.csv`, written but not landed.
+struct Beside {
+    analysis: CaseAnalysis,
+    linear_tones: Option<Vec<LinearTone>>,
+    history: StreamedCsv,
+}
+
+/// [`run_case`] and [`write_case`] in one, the same files: what does not need the end of
+/// the history is done on a second thread while the case is stepped (the frequency-domain
+/// analysis of its crossings; the linear phase's matrix pencils once the initial window is
+/// recorded; `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the
+/// rows are recorded), so that after the last step only the sound, the spectra and the
+/// figures remain, on all threads. An error or a stop leaves the time history's temporary
+/// file removed. Returns the case's summary.
+pub fn simulate_and_write_case(
+    set: &mut ResultSet,
+    source: &Source,
+    setup: &Setup,
+    case: Option<usize>,
+    figures: bool,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<CaseSummary> {
+    let (input, drawn) = case_input(source, case)?;
+    let label = label(case);
+    let model = setup
+        .study
+        .model(&input)
+        .with_context(|| format!("{label}: preparing the case"))?;
+    let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
+    let failed = std::sync::atomic::AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel();
+    let (simulation, beside) = std::thread::scope(|s| {
+        let beside = s.spawn(|| {
+            let done = beside_the_stepping(source, setup, &model, history, rx);
+            failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
+            done
+        });
+        // A failure beside stops the stepping (its error is the one reported).
+        let mut progress = |done, total| {
+            !failed.load(std::sync::atomic::Ordering::Relaxed) && progress(done, total)
+        };
+        let simulation = setup.time_domain.simulate_observed(
+            &model,
+            &mut progress,
+            &mut |chunk: RecordedChunk| {
+                // A send fails only when the thread beside has stopped on an error.
+                if let Some(w) = chunk.initial_window {
+                    let _ = tx.send(Recorded::InitialWindow(w.clone()));
+                }
+                let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
+            },
+        );
+        drop(tx);
+        let beside = beside
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (simulation, beside)
+    });
+    let beside = beside?;
+    let simulation = simulation.with_context(|| format!("{label}: simulating"))?;
+    let linear_tones = beside
+        .linear_tones
+        .context("the initial window was not handed out by the simulation")?;
+    set.land(beside.history)?;
+    let params = &setup.report_params;
+    let (report, spectra) = rayon::join(
+        || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
+        || spectra_files(&simulation, params),
+    );
+    let (report, sound) = report?;
+    let mut analysis = spectra?;
+    analysis.push(sound_file(params, &sound)?);
+    let run = case_run(source, setup, case, &drawn, simulation, report, sound);
+    write_after_history(set, &run, analysis, figures)?;
+    Ok(run.summary)
+}
+
+/// The work of [`simulate_and_write_case`] beside the stepping of `model`, fed by `rx`.
+fn beside_the_stepping(
+    source: &Source,
+    setup: &Setup,
+    model: &CaseModel,
+    mut history: StreamedCsv,
+    rx: std::sync::mpsc::Receiver<Recorded>,
+) -> Result<Beside> {
+    let f = source.scenario.file.frequency_hz;
+    let analysis = analyse(model, f.min, f.max, &source.scenario.analysis)?;
+    let names: Vec<&str> = model
+        .active()
+        .iter()
+        .map(|a| model.input().contacts[a.index].name.as_str())
+        .collect();
+    history.write(&time_history_header(&names))?;
+    let [f_lo, f_hi] = setup.report_params.band_hz;
+    // One thread for the pencils, so that the stepping keeps the other core (the tones do
+    // not depend on the number of threads).
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let mut linear_tones = None;
+    let mut text = Vec::new();
+    for recorded in rx {
+        match recorded {
+            Recorded::InitialWindow(w) => {
+                let modes = model.wheel_model().modes();
+                linear_tones = Some(one.install(|| w.linear_tones(modes, f_lo, f_hi)));
+            }
+            Recorded::Samples(samples) => {
+                text.clear();
+                push_time_history_rows(&mut text, &samples, names.len());
+                history.write(std::str::from_utf8(&text).context("time_history.csv")?)?;
+            }
+        }
+    }
+    Ok(Beside {
+        analysis,
+        linear_tones,
+        history,
+    })
 }
 
 /// The content of `summary.json` over the cases `rows` (label and report).

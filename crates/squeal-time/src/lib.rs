@@ -110,11 +110,14 @@ pub use radiation::{
     axial_profile_factor, axial_radiation_efficiency, radial_radiation_efficiency,
 };
 pub use report::{CaseReport, ReportParams, SoundSummary};
-pub use simulation::{ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact};
+pub use simulation::{
+    ContactSample, ModalWindow, Sample, Simulation, SolverStats, SteadyContact,
+    push_time_history_rows, time_history_header,
+};
 pub use spectrum::{
     STEADY_ENVELOPE, Spectrogram, SpectrogramParams, Spectrum, Tone, ToneState,
     VELOCITY_REFERENCE_M_S, write_spectra_csv,
 };
-pub use time_domain::{SimulationParams, TimeDomain};
+pub use time_domain::{RecordedChunk, SimulationParams, TimeDomain};
 /// The rail's rational model (moved to `track-mobility`, where the loop uses it too).
 pub use track_mobility::{PASSIVITY_TOLERANCE, RailFit, RailFitParams, RailFitReport};

@@ -24,7 +24,7 @@
 //! rate of at least 2.5 times the highest mode frequency (and the band's top), so that the
 //! wheel's poles are not aliased.
 
-use crate::simulation::Simulation;
+use crate::simulation::{ModalWindow, Simulation};
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::solvers::SolveLstsq;
@@ -35,6 +35,7 @@ use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use wheel_modal::Mode;
 
 /// Singular values kept in the pencil, relative to the largest.
 pub const RANK_TOLERANCE: f64 = 1e-6;
@@ -136,12 +137,18 @@ pub struct LinearTone {
 impl Simulation {
     /// The tones growing in the initial window between `f_lo` and `f_hi` Hz, fastest first.
     pub fn linear_tones(&self, f_lo: f64, f_hi: f64) -> Vec<LinearTone> {
-        let w = &self.initial_modal_window;
-        let f_top = self
-            .modes
-            .iter()
-            .map(|m| m.frequency_hz)
-            .fold(f_hi, f64::max);
+        self.initial_modal_window
+            .linear_tones(&self.modes, f_lo, f_hi)
+    }
+}
+
+impl ModalWindow {
+    /// [`Simulation::linear_tones`] of this initial window of a simulation of the wheel
+    /// `modes` (available once the window is recorded, before the simulation's end:
+    /// [`crate::TimeDomain::simulate_observed`]).
+    pub fn linear_tones(&self, modes: &[Mode], f_lo: f64, f_hi: f64) -> Vec<LinearTone> {
+        let w = self;
+        let f_top = modes.iter().map(|m| m.frequency_hz).fold(f_hi, f64::max);
         let stride = ((1.0 / (2.5 * f_top * w.time_step_s)).floor() as usize).max(1);
         let dt = stride as f64 * w.time_step_s;
         // Each mode's fit on any thread, the tones merged in mode order: the same list

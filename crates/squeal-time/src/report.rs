@@ -106,14 +106,44 @@ impl Simulation {
         crossings: &[UnstableFrequency],
         params: &ReportParams,
     ) -> Result<(CaseReport, Sound)> {
-        let (w0, w1) = self.analysis_window();
-        let energy = self.energy_balance(w0, w1);
         let (sound, linear_tones) = rayon::join(
             || self.sound(&params.radiation),
             || self.linear_tones(params.band_hz[0], params.band_hz[1]),
         );
         let sound = sound?;
-        let report = CaseReport {
+        Ok((
+            self.assemble(crossings, params, &sound, linear_tones),
+            sound,
+        ))
+    }
+
+    /// [`Self::report_with_sound`] with the linear tones already fitted (by
+    /// [`ModalWindow::linear_tones`](crate::ModalWindow::linear_tones) of this simulation's
+    /// initial window, e.g. beside the stepping): the same report.
+    pub fn report_with_tones(
+        &self,
+        crossings: &[UnstableFrequency],
+        params: &ReportParams,
+        linear_tones: Vec<LinearTone>,
+    ) -> Result<(CaseReport, Sound)> {
+        let sound = self.sound(&params.radiation)?;
+        Ok((
+            self.assemble(crossings, params, &sound, linear_tones),
+            sound,
+        ))
+    }
+
+    /// The report from its two costly parts.
+    fn assemble(
+        &self,
+        crossings: &[UnstableFrequency],
+        params: &ReportParams,
+        sound: &Sound,
+        linear_tones: Vec<LinearTone>,
+    ) -> CaseReport {
+        let (w0, w1) = self.analysis_window();
+        let energy = self.energy_balance(w0, w1);
+        CaseReport {
             time_step_s: self.time_step_s,
             duration_s: self.end_time_s(),
             analysis_window_s: [w0, w1],
@@ -133,8 +163,7 @@ impl Simulation {
                 receiver_height_m: params.radiation.receiver_height_m,
                 top_modes: sound.modes.iter().take(params.top_modes).copied().collect(),
             },
-        };
-        Ok((report, sound))
+        }
     }
 }
 

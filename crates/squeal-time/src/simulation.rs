@@ -145,69 +145,85 @@ impl Simulation {
     /// name.wheel_spin_rad_s`, then `point0_ux_m_s … point0_rz_rad_s`, `friction_power_w,
     /// damping_power_w, rail_power_w, wheel_energy_j, hertz_energy_j`.
     pub fn write_time_history_csv(&self, w: &mut impl Write) -> std::io::Result<()> {
-        let mut header = vec!["time_s".to_owned()];
-        for c in &self.contacts {
-            for col in [
-                "normal_n",
-                "fx_n",
-                "fy_n",
-                "mz_nm",
-                "creep_x",
-                "creep_y",
-                "creep_spin_per_m",
-                "wheel_vx_m_s",
-                "wheel_vy_m_s",
-                "wheel_vz_m_s",
-                "wheel_spin_rad_s",
-            ] {
-                header.push(format!("{}.{col}", c.name));
-            }
-        }
-        for col in [
-            "point0_ux_m_s",
-            "point0_uy_m_s",
-            "point0_uz_m_s",
-            "point0_rx_rad_s",
-            "point0_ry_rad_s",
-            "point0_rz_rad_s",
-            "friction_power_w",
-            "damping_power_w",
-            "rail_power_w",
-            "wheel_energy_j",
-            "hertz_energy_j",
-        ] {
-            header.push(col.to_owned());
-        }
-        writeln!(w, "{}", header.join(","))?;
-        // One row at a time into a reused buffer, each value as `{:e}` writes it
-        // (`float_text`: the same text without `core::fmt`).
-        let mut line = Vec::with_capacity(1024);
-        for s in &self.samples {
-            line.clear();
-            crate::float_text::push_lower_exp(&mut line, s.time_s);
-            let mut push = |v: f64| {
-                line.push(b',');
-                crate::float_text::push_lower_exp(&mut line, v);
-            };
-            for c in &s.contacts[..self.contacts.len()] {
-                push(c.normal_n);
-                c.tangential.into_iter().for_each(&mut push);
-                c.creepage.into_iter().for_each(&mut push);
-                c.wheel_velocity.into_iter().for_each(&mut push);
-            }
-            s.point0_velocity.into_iter().for_each(&mut push);
-            [
-                s.friction_power_w,
-                s.damping_power_w,
-                s.rail_power_w,
-                s.wheel_energy_j,
-                s.hertz_energy_j,
-            ]
-            .into_iter()
-            .for_each(&mut push);
-            line.push(b'\n');
-            w.write_all(&line)?;
+        let names: Vec<&str> = self.contacts.iter().map(|c| c.name.as_str()).collect();
+        w.write_all(time_history_header(&names).as_bytes())?;
+        // In blocks of rows into a reused buffer.
+        let mut text = Vec::new();
+        for block in self.samples.chunks(1024) {
+            text.clear();
+            push_time_history_rows(&mut text, block, names.len());
+            w.write_all(&text)?;
         }
         Ok(())
+    }
+}
+
+/// The header line of `time_history.csv` (with its newline) for the active contacts named
+/// `contacts` ([`Simulation::write_time_history_csv`] lists the columns).
+pub fn time_history_header(contacts: &[&str]) -> String {
+    let mut header = vec!["time_s".to_owned()];
+    for name in contacts {
+        for col in [
+            "normal_n",
+            "fx_n",
+            "fy_n",
+            "mz_nm",
+            "creep_x",
+            "creep_y",
+            "creep_spin_per_m",
+            "wheel_vx_m_s",
+            "wheel_vy_m_s",
+            "wheel_vz_m_s",
+            "wheel_spin_rad_s",
+        ] {
+            header.push(format!("{name}.{col}"));
+        }
+    }
+    for col in [
+        "point0_ux_m_s",
+        "point0_uy_m_s",
+        "point0_uz_m_s",
+        "point0_rx_rad_s",
+        "point0_ry_rad_s",
+        "point0_rz_rad_s",
+        "friction_power_w",
+        "damping_power_w",
+        "rail_power_w",
+        "wheel_energy_j",
+        "hertz_energy_j",
+    ] {
+        header.push(col.to_owned());
+    }
+    header.join(",") + "\n"
+}
+
+/// Appends the rows of `time_history.csv` for `samples` (of `contacts` active contacts) to
+/// `text`, each value as `{:e}` writes it (`float_text`: the same text without
+/// `core::fmt`). Rows may be made in chunks as a simulation records them
+/// ([`crate::TimeDomain::simulate_observed`]): the text does not depend on the chunks.
+pub fn push_time_history_rows(text: &mut Vec<u8>, samples: &[Sample], contacts: usize) {
+    for s in samples {
+        crate::float_text::push_lower_exp(text, s.time_s);
+        let mut push = |v: f64| {
+            text.push(b',');
+            crate::float_text::push_lower_exp(text, v);
+        };
+        for c in &s.contacts[..contacts] {
+            push(c.normal_n);
+            c.tangential.into_iter().for_each(&mut push);
+            c.creepage.into_iter().for_each(&mut push);
+            c.wheel_velocity.into_iter().for_each(&mut push);
+        }
+        s.point0_velocity.into_iter().for_each(&mut push);
+        [
+            s.friction_power_w,
+            s.damping_power_w,
+            s.rail_power_w,
+            s.wheel_energy_j,
+            s.hertz_energy_j,
+        ]
+        .into_iter()
+        .for_each(&mut push);
+        text.push(b'\n');
     }
 }

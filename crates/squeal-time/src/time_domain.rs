@@ -24,7 +24,7 @@
 use crate::contact::ContactModel;
 use crate::error::{Result, TimeError, check_range, invalid};
 use crate::rail_model::RailStepper;
-use crate::simulation::Simulation;
+use crate::simulation::{ModalWindow, Sample, Simulation};
 use crate::stepper::{Recorder, Stepper};
 use squeal_loop::scenario::Scenario;
 use squeal_loop::{CaseModel, Study};
@@ -227,6 +227,21 @@ impl TimeDomain {
         case: &CaseModel,
         progress: &mut dyn FnMut(usize, usize) -> bool,
     ) -> Result<Simulation> {
+        self.simulate_observed(case, progress, &mut |_| {})
+    }
+
+    /// [`simulate_while`](Self::simulate_while), handing `observe` what is recorded as it
+    /// is recorded (with each call of `progress`): the new samples, and once the initial
+    /// window is complete its modal velocities, so that the work they allow (the text of
+    /// the time history, the linear phase's fits) can run beside the stepping. The chunks'
+    /// samples, joined, are the simulation's `samples`; the window is its
+    /// `initial_modal_window`.
+    pub fn simulate_observed(
+        &self,
+        case: &CaseModel,
+        progress: &mut dyn FnMut(usize, usize) -> bool,
+        observe: &mut dyn FnMut(RecordedChunk),
+    ) -> Result<Simulation> {
         let h = self.time_step_s;
         // The rail fit and the case's rail table both come from the scenario's track.
         if case.rigid_rail() != self.rail.is_none() {
@@ -254,14 +269,19 @@ impl TimeDomain {
         let steps = self.steps();
         let mut recorder = Recorder::new(&self.params, h, steps, case.wheel().modes().len());
         recorder.record(0, 0.0, &stepper);
+        let mut handed = HandedOut::default();
         for n in 1..=steps {
             let t = n as f64 * h;
             stepper.step(t)?;
             recorder.record(n, t, &stepper);
-            if n % 1024 == 0 && !progress(n, steps) {
-                return Err(TimeError::Stopped { time_s: t });
+            if n % 1024 == 0 {
+                handed.hand_out(&recorder, h, observe);
+                if !progress(n, steps) {
+                    return Err(TimeError::Stopped { time_s: t });
+                }
             }
         }
+        handed.hand_out(&recorder, h, observe);
         if !progress(steps, steps) {
             return Err(TimeError::Stopped {
                 time_s: steps as f64 * h,
@@ -272,5 +292,89 @@ impl TimeDomain {
             case,
             self.rail.as_ref().map(|r| r.report().clone()),
         ))
+    }
+}
+
+/// What a running simulation has recorded since its observer's last call
+/// ([`TimeDomain::simulate_observed`]).
+#[derive(Debug, Clone, Copy)]
+pub struct RecordedChunk<'a> {
+    /// The samples recorded since the last chunk, in time order.
+    pub samples: &'a [Sample],
+    /// The initial window's modal velocities, in the first chunk after its last step (once;
+    /// None in every other chunk).
+    pub initial_window: Option<&'a ModalWindow>,
+}
+
+/// How much of the record the observer has been handed.
+#[derive(Default)]
+struct HandedOut {
+    samples: usize,
+    initial_window: bool,
+}
+
+impl HandedOut {
+    /// Hands `observe` what `recorder` holds beyond what it was handed before.
+    fn hand_out(&mut self, recorder: &Recorder, h: f64, observe: &mut dyn FnMut(RecordedChunk)) {
+        let window = if self.initial_window {
+            None
+        } else {
+            recorder.initial_window(h)
+        };
+        self.initial_window |= window.is_some();
+        let samples = &recorder.samples()[self.samples..];
+        self.samples += samples.len();
+        observe(RecordedChunk {
+            samples,
+            initial_window: window.as_ref(),
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::simulation::{push_time_history_rows, time_history_header};
+    use crate::{ReportParams, Sample, test_case0};
+
+    #[test]
+    fn an_observer_is_handed_the_whole_record_and_changes_nothing() {
+        // Case 0 of the 18 m curve, 50 ms (5000 steps: four chunks of 1024 and the rest):
+        // the chunks' samples joined are the simulation's, the initial window (20 ms) is
+        // handed once, in the chunk after its last step, and equals the simulation's; the
+        // simulation equals the unobserved one; the time history's text made chunk by chunk
+        // is the whole file's; the report from the window's tones is the report.
+        let mut samples: Vec<Sample> = Vec::new();
+        let mut windows = Vec::new();
+        let mut text = Vec::new();
+        let sim = test_case0::simulate_observed(&mut |chunk| {
+            if let Some(w) = chunk.initial_window {
+                windows.push((samples.len() + chunk.samples.len(), w.clone()));
+            }
+            samples.extend_from_slice(chunk.samples);
+            push_time_history_rows(&mut text, chunk.samples, 2);
+        });
+        let plain = test_case0::simulation();
+        assert_eq!(sim.samples, plain.samples);
+        assert_eq!(sim.initial_modal_window, plain.initial_modal_window);
+        assert_eq!(sim.modal_window, plain.modal_window);
+        assert_eq!(samples, sim.samples);
+        assert_eq!(windows.len(), 1);
+        let (handed_with, window) = &windows[0];
+        assert_eq!(*handed_with, 2049, "with the chunk of steps 1025 … 2048");
+        assert_eq!(*window, sim.initial_modal_window);
+        let names: Vec<&str> = sim.contacts.iter().map(|c| c.name.as_str()).collect();
+        let mut whole = Vec::new();
+        sim.write_time_history_csv(&mut whole).unwrap();
+        assert_eq!(
+            [time_history_header(&names).into_bytes(), text].concat(),
+            whole
+        );
+        let params = ReportParams::default();
+        let tones = window.linear_tones(&sim.modes, params.band_hz[0], params.band_hz[1]);
+        assert!(!tones.is_empty());
+        assert_eq!(
+            sim.report_with_tones(&[], &params, tones).unwrap(),
+            sim.report_with_sound(&[], &params).unwrap()
+        );
     }
 }

@@ -202,12 +202,18 @@ fn simulate_cases(
     let mut rows = Vec::new();
     for (k, case) in cases.iter().enumerate() {
         let base = (k * steps) as u64;
-        let run = simulate::run_case(source, setup, *case, &mut |done, _| {
-            bar.set_position(base + done as u64);
-            true
-        })?;
-        simulate::write_case(set, &setup.report_params, &run, figures)?;
-        rows.push((run.summary.case, run.summary.report));
+        let summary = simulate::simulate_and_write_case(
+            set,
+            source,
+            setup,
+            *case,
+            figures,
+            &mut |done, _| {
+                bar.set_position(base + done as u64);
+                true
+            },
+        )?;
+        rows.push((summary.case, summary.report));
     }
     bar.finish_and_clear();
     Ok(rows)

@@ -59,6 +59,20 @@ impl Recorder {
         }
     }
 
+    /// The samples recorded so far (for an observer of the run, `TimeDomain::simulate_observed`).
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    /// The initial window's modal velocities once all its steps are recorded (None before).
+    pub fn initial_window(&self, h: f64) -> Option<ModalWindow> {
+        (self.initial_rows.len() == self.initial_steps * self.modes).then(|| ModalWindow {
+            start_time_s: 0.0,
+            time_step_s: h,
+            velocity: by_mode(&self.initial_rows, self.modes),
+        })
+    }
+
     /// The simulation of `case` recorded from `stepper`, with the rail model's report.
     pub fn into_simulation(
         self,
