@@ -185,10 +185,7 @@ pub fn run_case(
     let f = scenario.file.frequency_hz;
     let (input, drawn) = case_input(source, case)?;
     let label = label(case);
-    let model = setup
-        .study
-        .model(&input)
-        .with_context(|| format!("{label}: preparing the case"))?;
+    let model = case_model(setup, &input, &label)?;
     let analysis = analyse(&model, f.min, f.max, &scenario.analysis)?;
     let simulation = setup
         .time_domain
@@ -206,6 +203,14 @@ fn case_input(source: &Source, case: Option<usize>) -> Result<(CaseInput, Vec<Dr
         Some(c) => source.scenario.case(c)?,
         None => source.scenario.nominal()?,
     })
+}
+
+/// The model of a case's drawn `input` (`label`: its folder, named in an error).
+fn case_model<'a>(setup: &'a Setup, input: &'a CaseInput, label: &str) -> Result<CaseModel<'a>> {
+    setup
+        .study
+        .model(input)
+        .with_context(|| format!("{label}: preparing the case"))
 }
 
 /// The run of case `case` from its simulation and report.
@@ -370,10 +375,7 @@ pub fn simulate_and_write_case(
 ) -> Result<CaseSummary> {
     let (input, drawn) = case_input(source, case)?;
     let label = label(case);
-    let model = setup
-        .study
-        .model(&input)
-        .with_context(|| format!("{label}: preparing the case"))?;
+    let model = case_model(setup, &input, &label)?;
     let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
     let failed = std::sync::atomic::AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel();

@@ -8,6 +8,14 @@ use squeal_cli::scenario_source;
 use squeal_cli::simulate::{self, Options};
 use std::path::{Path, PathBuf};
 
+/// 50 ms: the initial window (20 ms) is handed out in the second of five chunks.
+fn short() -> Options {
+    Options {
+        duration_s: 0.05,
+        ..Options::default()
+    }
+}
+
 fn temp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("squeal-beside-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -38,14 +46,9 @@ fn contents(dir: &Path) -> (Vec<(String, Vec<u8>)>, Value) {
 
 #[test]
 fn the_overlapped_case_writes_the_files_of_the_sequential_one_on_any_number_of_threads() {
-    // Case 0 of the built-in 18 m curve (473 modes, two contacts), 50 ms with figures: the
-    // initial window (20 ms) is handed out in the second of five chunks.
+    // Case 0 of the built-in 18 m curve (473 modes, two contacts), 50 ms, with figures.
     let source = scenario_source::load(None, None, None).unwrap();
-    let options = Options {
-        duration_s: 0.05,
-        ..Options::default()
-    };
-    let setup = simulate::setup(&source, &options).unwrap();
+    let setup = simulate::setup(&source, &short()).unwrap();
     let run = |dir: &Path, threads: Option<usize>| {
         let mut set = source.results(dir, false).unwrap();
         let write = |set: &mut ResultSet| match threads {
@@ -99,11 +102,7 @@ fn a_stopped_case_leaves_no_time_history() {
     // Stopped by its progress at the second report (2048 steps, the time history begun):
     // neither the file nor its temporary is left, and the set finishes without it.
     let source = scenario_source::load(None, None, None).unwrap();
-    let options = Options {
-        duration_s: 0.05,
-        ..Options::default()
-    };
-    let setup = simulate::setup(&source, &options).unwrap();
+    let setup = simulate::setup(&source, &short()).unwrap();
     let dir = temp("stopped");
     let mut set = source.results(&dir, false).unwrap();
     let stopped = simulate::simulate_and_write_case(
