@@ -137,7 +137,9 @@ pub struct Operating {
 pub const PENETRATION_FACTOR: [f64; 2] = [0.3, 0.8];
 
 /// How a contact's normal force follows from the overlap of the undeformed profiles
-/// (docs/curving.md, "Normal contact").
+/// (docs/curving.md, "Normal contact"). The default of [`CurvingParams`] is
+/// [`NormalContact::KIK_PIOTROWSKI`]: the method made for non-Hertzian wheel/rail contact,
+/// with which the solver converges on the paper's 18 m curve where Hertz does not.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum NormalContact {
@@ -182,7 +184,8 @@ pub struct CurvingParams {
     /// Floor of Hertz's transverse relative curvature B, 1/m: a near-conformal contact
     /// (a concave flange root on a rail fillet) is treated as if B were this.
     pub min_relative_curvature_per_m: f64,
-    /// The normal contact model (Hertz's B floor above applies to [`NormalContact::Hertz`]).
+    /// The normal contact model, Kik-Piotrowski (eps = 0.55) by default; Hertz's B floor
+    /// above applies to [`NormalContact::Hertz`] only.
     pub normal_contact: NormalContact,
 }
 
@@ -200,7 +203,7 @@ impl Default for CurvingParams {
             max_iterations: 400,
             continuation_steps: 4,
             min_relative_curvature_per_m: 1.0,
-            normal_contact: NormalContact::Hertz,
+            normal_contact: NormalContact::KIK_PIOTROWSKI,
         }
     }
 }

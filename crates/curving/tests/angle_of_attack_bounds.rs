@@ -17,8 +17,8 @@
 
 mod common;
 
-use common::{curve, operating, rigid_tram_bogie, tram_wheelset};
-use curving::{CurvingParams, solve};
+use common::{NORMAL_CONTACTS, curve, operating, params_with, rigid_tram_bogie, tram_wheelset};
+use curving::solve;
 use profile_contact::{ContactKind, Motion, Pose, Wheelset};
 
 /// First lateral shift (0.05 mm steps in the direction `sign`) with a non-tread contact, m.
@@ -52,10 +52,14 @@ fn leading_angle_of_attack_within_the_rigid_wheelbase_bounds() {
     assert!(sigma > 0.005 && sigma < 0.03, "free play {sigma}");
     let bogie = rigid_tram_bogie();
     let l = bogie.axle_spacing_m;
-    for radius in [-50.0, -100.0] {
+    // With either normal contact (Hertz, the option; Kik-Piotrowski, the default).
+    for (radius, normal_contact) in [-50.0, -100.0]
+        .into_iter()
+        .flat_map(|r| NORMAL_CONTACTS.map(|n| (r, n)))
+    {
         let curve = curve(radius);
         let op = operating(3.0, 0.3);
-        let eq = solve(&ws, &bogie, &curve, &op, &CurvingParams::default()).unwrap();
+        let eq = solve(&ws, &bogie, &curve, &op, &params_with(normal_contact)).unwrap();
         let aoa = eq.axles[0].angle_of_attack_rad;
         let (lower, upper) = (
             l / (2.0 * radius.abs()),
@@ -64,7 +68,7 @@ fn leading_angle_of_attack_within_the_rigid_wheelbase_bounds() {
         let margin = 3e-4 / l;
         assert!(
             aoa >= lower - margin && aoa <= upper + margin,
-            "R {radius}: angle of attack {aoa} outside [{lower}, {upper}]"
+            "R {radius}, {normal_contact:?}: angle of attack {aoa} outside [{lower}, {upper}]"
         );
         // The leading wheelset runs out towards the outer (here right) rail.
         assert!(eq.axles[0].lateral_m > 0.0);

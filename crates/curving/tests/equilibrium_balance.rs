@@ -5,7 +5,9 @@
 
 mod common;
 
-use common::{curve, operating, rigid_tram_bogie, tram_bogie, tram_wheelset};
+use common::{
+    NORMAL_CONTACTS, curve, operating, params_with, rigid_tram_bogie, tram_bogie, tram_wheelset,
+};
 use curving::{
     AxleEquilibrium, Bogie, Curve, CurvingParams, Equilibrium, GRAVITY_M_S2, NormalContact,
     WheelsetKind, solve,
@@ -101,18 +103,18 @@ fn assert_balanced(eq: &Equilibrium, bogie: &Bogie, curve: &Curve) {
     assert!(yaw.abs() <= tm, "frame yaw {yaw}");
 }
 
+/// With either normal contact (Hertz, the option, and Kik-Piotrowski, the default).
 #[test]
 fn every_body_balances_on_a_curve() {
+    for normal_contact in NORMAL_CONTACTS {
+        balances_on_a_curve(&params_with(normal_contact));
+    }
+}
+
+fn balances_on_a_curve(params: &CurvingParams) {
     let ws = tram_wheelset();
     let bogie = tram_bogie(WheelsetKind::SolidAxle);
-    let eq = solve(
-        &ws,
-        &bogie,
-        &curve(-300.0),
-        &operating(SPEED, 0.3),
-        &CurvingParams::default(),
-    )
-    .unwrap();
+    let eq = solve(&ws, &bogie, &curve(-300.0), &operating(SPEED, 0.3), params).unwrap();
     assert_balanced(&eq, &bogie, &curve(-300.0));
     // With cant (70 mm: over-canted at 5 m/s, the lateral load points inwards) and a
     // lateral load 1.2 m above the axles, which transfers load between the wheels.
@@ -124,14 +126,7 @@ fn every_body_balances_on_a_curve() {
         cant_m: 0.07,
         ..curve(-300.0)
     };
-    let eq = solve(
-        &ws,
-        &bogie,
-        &canted,
-        &operating(SPEED, 0.3),
-        &CurvingParams::default(),
-    )
-    .unwrap();
+    let eq = solve(&ws, &bogie, &canted, &operating(SPEED, 0.3), params).unwrap();
     assert_balanced(&eq, &bogie, &canted);
     assert!(
         eq.lateral_load_n < 0.0,
@@ -176,11 +171,8 @@ fn straight_track_is_symmetric_without_lateral_creep() {
 /// Jacobian, issue 19).
 #[test]
 fn a_left_curve_mirrors_a_right_curve() {
-    for normal_contact in [NormalContact::Hertz, NormalContact::KIK_PIOTROWSKI] {
-        mirrored_solutions_agree(&CurvingParams {
-            normal_contact,
-            ..CurvingParams::default()
-        });
+    for normal_contact in NORMAL_CONTACTS {
+        mirrored_solutions_agree(&params_with(normal_contact));
     }
 }
 
@@ -363,8 +355,8 @@ fn inputs_out_of_range_name_their_field() {
 }
 
 /// Independently rotating wheels: each wheel's torque vanishes on its own (a rigid bogie at
-/// R = 50 m), and the two wheels of a wheelset turn at different rates, the outer one
-/// faster.
+/// R = 50 m, with either normal contact), and the two wheels of a wheelset turn at
+/// different rates, the outer one faster.
 #[test]
 fn independent_wheels_balance_wheel_by_wheel() {
     let ws = tram_wheelset();
@@ -372,21 +364,23 @@ fn independent_wheels_balance_wheel_by_wheel() {
         wheelsets: WheelsetKind::IndependentWheels,
         ..rigid_tram_bogie()
     };
-    let eq = solve(
-        &ws,
-        &bogie,
-        &curve(-50.0),
-        &operating(SPEED, 0.3),
-        &CurvingParams::default(),
-    )
-    .unwrap();
-    assert_balanced(&eq, &bogie, &curve(-50.0));
-    for a in &eq.axles {
-        let [left, right] = a.spin_rate_rad_s;
-        assert!(
-            right > left,
-            "outer (right) wheel {right} against inner {left}"
-        );
+    for normal_contact in NORMAL_CONTACTS {
+        let eq = solve(
+            &ws,
+            &bogie,
+            &curve(-50.0),
+            &operating(SPEED, 0.3),
+            &params_with(normal_contact),
+        )
+        .unwrap();
+        assert_balanced(&eq, &bogie, &curve(-50.0));
+        for a in &eq.axles {
+            let [left, right] = a.spin_rate_rad_s;
+            assert!(
+                right > left,
+                "{normal_contact:?}: outer (right) wheel {right} against inner {left}"
+            );
+        }
     }
 }
 
@@ -404,10 +398,7 @@ fn independent_wheels_balance_on_the_flexible_primary() {
         (-18.0, NormalContact::KIK_PIOTROWSKI),
         (f64::INFINITY, NormalContact::Hertz),
     ] {
-        let params = CurvingParams {
-            normal_contact,
-            ..CurvingParams::default()
-        };
+        let params = params_with(normal_contact);
         let c = curve(radius);
         let eq = solve(&ws, &bogie, &c, &operating(SPEED, 0.3), &params).unwrap();
         assert_balanced(&eq, &bogie, &c);

@@ -3,16 +3,12 @@
 
 mod common;
 
-use common::{cone_wheelset, curve, operating, rigid_tram_bogie, tram_bogie, tram_wheelset};
+use common::{
+    NORMAL_CONTACTS, cone_wheelset, curve, operating, params_with, rigid_tram_bogie, tram_bogie,
+    tram_wheelset,
+};
 use curving::{Bogie, Curve, CurvingParams, Equilibrium, NormalContact, WheelsetKind, solve};
 use profile_contact::ContactKind;
-
-fn params(normal_contact: NormalContact) -> CurvingParams {
-    CurvingParams {
-        normal_contact,
-        ..CurvingParams::default()
-    }
-}
 
 /// Straight track, a 1:40 cone on a 300 mm circular rail head (constant curvatures across
 /// the patch: Hertz's geometry exactly): both models carry the same wheel load, so their
@@ -26,8 +22,8 @@ fn straight_track_tread_contacts_agree_with_hertz() {
     let ws = cone_wheelset(0.3);
     let bogie = rigid_tram_bogie();
     let op = operating(3.0, 0.3);
-    let solved = [NormalContact::Hertz, NormalContact::KIK_PIOTROWSKI]
-        .map(|n| solve(&ws, &bogie, &Curve::straight(), &op, &params(n)).unwrap());
+    let solved = NORMAL_CONTACTS
+        .map(|n| solve(&ws, &bogie, &Curve::straight(), &op, &params_with(n)).unwrap());
     let [hertz, kp] = [&solved[0], &solved[1]];
     for (h, k) in hertz.axles.iter().zip(&kp.axles) {
         for (wh, wk) in h.wheels.iter().zip(&k.wheels) {
@@ -66,11 +62,13 @@ fn the_18_m_curve_converges_with_a_rigid_bogie() {
     );
 }
 
-/// `bogie` on the 18 m curve to the left with Kik-Piotrowski: converged within the
-/// tolerances, the leading inner (left) wheel on tread and guard (flange back), which
-/// steers the wheelset in the grooved rail.
+/// `bogie` on the 18 m curve to the left with the default settings (Kik-Piotrowski, the
+/// default normal contact since issue 19): converged within the tolerances, the leading
+/// inner (left) wheel on tread and guard (flange back), which steers the wheelset in the
+/// grooved rail.
 fn solved_at_18_m(bogie: &Bogie) -> Equilibrium {
-    let p = params(NormalContact::KIK_PIOTROWSKI);
+    let p = CurvingParams::default();
+    assert_eq!(p.normal_contact, NormalContact::KIK_PIOTROWSKI);
     let eq = solve(
         &tram_wheelset(),
         bogie,

@@ -16,23 +16,30 @@
 //!   lateral creepage of the leading treads is about minus the angle of attack
 //!   (`-psi / cos(theta)`, Wickens 2003, Sect. 2.4).
 //!
-//! The model converges on the derived tram wheel down to R = 50 m with a rigid bogie, not
-//! on the paper's 18 m (docs/curving.md, "Limitations": the near-conformal flange root);
-//! the test runs at 50 m.
+//! The test runs at 50 m with either normal contact: Hertz (the option) converges on the
+//! derived tram wheel down to R = 50 m with a rigid bogie, not on the paper's 18 m
+//! (docs/curving.md, "Limitations": the near-conformal flange root); Kik-Piotrowski (the
+//! default) at 18 m is `kik_piotrowski_curve.rs`.
 
 mod common;
 
-use common::{curve, operating, rigid_tram_bogie, tram_wheelset};
-use curving::{CurvingParams, solve};
+use common::{NORMAL_CONTACTS, curve, operating, params_with, rigid_tram_bogie, tram_wheelset};
+use curving::{CurvingParams, NormalContact, solve};
 use profile_contact::{ContactKind, Side};
 
 #[test]
 fn inner_leading_wheel_touches_the_guard_with_its_flange_back() {
+    for normal_contact in NORMAL_CONTACTS {
+        touches_the_guard(normal_contact);
+    }
+}
+
+fn touches_the_guard(normal_contact: NormalContact) {
     let ws = tram_wheelset();
     let bogie = rigid_tram_bogie();
     let curve = curve(-50.0);
     let op = operating(3.0, 0.3);
-    let eq = solve(&ws, &bogie, &curve, &op, &CurvingParams::default()).unwrap();
+    let eq = solve(&ws, &bogie, &curve, &op, &params_with(normal_contact)).unwrap();
     let lead = &eq.axles[0];
     let inner = &lead.wheel(Side::Left).contacts;
     let outer = &lead.wheel(Side::Right).contacts;

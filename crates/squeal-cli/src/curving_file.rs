@@ -46,19 +46,23 @@ pub struct CurveFile {
     /// How the scenarios are written.
     #[serde(default)]
     pub scenario: ScenarioSpec,
-    /// The normal contact model (default `hertz`; docs/curving.md, "Normal contact").
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub normal_contact: Option<NormalContactSpec>,
+    /// The normal contact model (default `kik-piotrowski`; docs/curving.md, "Normal
+    /// contact"). Echoed in `curving.json`'s `input` with the default filled in.
+    #[serde(default)]
+    pub normal_contact: NormalContactSpec,
 }
 
 /// `normal_contact`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum NormalContactSpec {
-    /// Hertz at each contact of the contact search.
+    /// Hertz at each contact of the contact search (an option; it does not converge on the
+    /// paper's 18 m curve: docs/curving.md, Limitations).
     Hertz,
     /// Kik and Piotrowski's non-Hertzian method (eps = 0.55) over each overlap region:
-    /// smooth through conformal contact (a flange root on a gauge-corner fillet).
+    /// smooth through conformal contact (a flange root on a gauge-corner fillet). The
+    /// default: the method made for non-Hertzian wheel/rail contact.
+    #[default]
     KikPiotrowski,
 }
 
@@ -387,8 +391,8 @@ impl CurveFile {
     pub fn params(&self) -> CurvingParams {
         CurvingParams {
             normal_contact: match self.normal_contact {
-                None | Some(NormalContactSpec::Hertz) => NormalContact::Hertz,
-                Some(NormalContactSpec::KikPiotrowski) => NormalContact::KIK_PIOTROWSKI,
+                NormalContactSpec::Hertz => NormalContact::Hertz,
+                NormalContactSpec::KikPiotrowski => NormalContact::KIK_PIOTROWSKI,
             },
             ..CurvingParams::default()
         }
@@ -438,6 +442,21 @@ mod tests {
                 assert_ne!(a, b);
             }
         }
+    }
+
+    #[test]
+    fn the_normal_contact_is_kik_piotrowski_unless_hertz_is_asked_for() {
+        let f = CurveFile::from_json(EXAMPLE).unwrap();
+        assert!(!EXAMPLE.contains("normal_contact"));
+        assert_eq!(f.normal_contact, NormalContactSpec::KikPiotrowski);
+        assert_eq!(f.params().normal_contact, NormalContact::KIK_PIOTROWSKI);
+        let text = EXAMPLE.replacen(
+            "\"speed_m_s\": 2.75,",
+            "\"speed_m_s\": 2.75, \"normal_contact\": \"hertz\",",
+            1,
+        );
+        let f = CurveFile::from_json(&text).unwrap();
+        assert_eq!(f.params().normal_contact, NormalContact::Hertz);
     }
 
     #[test]

@@ -255,3 +255,28 @@ fn the_18m_example_converges_at_every_design_point() {
     let s = read_json(&out.join("scenario-inner.json"));
     assert_eq!(s["contacts"][1]["name"], "flange back");
 }
+
+/// Kik and Piotrowski's contact is the default (issue 19): the default tram bogie's 18 m
+/// file without `normal_contact` converges at every design point (Hertz converges at none
+/// there: docs/curving.md, Limitations), and `curving.json` echoes the default it used.
+#[test]
+fn the_18m_file_without_normal_contact_converges_on_the_default() {
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../docs/examples/tram-18m-default.curve.json"
+    );
+    let mut v = read_json(Path::new(example));
+    assert_eq!(
+        v.as_object_mut().unwrap().remove("normal_contact"),
+        Some("kik-piotrowski".into())
+    );
+    let dir = temp("curving-18m-default-contact");
+    let curve = dir.join("curve18-no-normal-contact.json");
+    std::fs::write(&curve, v.to_string()).unwrap();
+    let out = dir.join("out");
+    run(&curve, &out, &["--no-figures"]);
+    let r = read_json(&out.join("curving.json"));
+    assert_eq!(r["input"]["normal_contact"], "kik-piotrowski");
+    assert_eq!(r["failed"].as_array().unwrap().len(), 0, "{}", r["failed"]);
+    assert_eq!(r["points"].as_array().unwrap().len(), 9);
+}

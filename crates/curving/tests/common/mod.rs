@@ -2,7 +2,7 @@
 //! rail head.
 #![allow(dead_code)]
 
-use curving::{Bogie, Curve, Operating, WheelsetKind};
+use curving::{Bogie, Curve, CurvingParams, NormalContact, Operating, WheelsetKind};
 use profile_contact::{Profile, ProfileKind, ProfilePoints, TrackSetup, Wheelset};
 
 /// The derived tram wheel on 60R2 grooved rail, gauge 1435 mm, flange backs 1380 mm,
@@ -47,6 +47,19 @@ pub fn rigid_tram_bogie() -> Bogie {
         primary_lateral_stiffness_n_per_m: 1e10,
         primary_yaw_stiffness_nm_per_rad: 1e10,
         ..tram_bogie(WheelsetKind::SolidAxle)
+    }
+}
+
+/// Both normal contact models, for the tests that must hold with either: Hertz (the option,
+/// the default until issue 19 made Kik-Piotrowski the default) and the default.
+pub const NORMAL_CONTACTS: [NormalContact; 2] =
+    [NormalContact::Hertz, NormalContact::KIK_PIOTROWSKI];
+
+/// The default settings with the normal contact `normal_contact`.
+pub fn params_with(normal_contact: NormalContact) -> CurvingParams {
+    CurvingParams {
+        normal_contact,
+        ..CurvingParams::default()
     }
 }
 
