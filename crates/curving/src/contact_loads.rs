@@ -9,8 +9,9 @@
 //! `contact_fastsim::HertzShape`), so `delta = c_H N^(2/3)` with `c_H` the approach at 1 N,
 //! and `N = (delta / c_H)^(3/2)`.
 //!
-//! **Or non-Hertzian** (`NormalContact::KikPiotrowski`): one contact per run of overlapping
-//! samples, its load, patch and mean contact from `kik_piotrowski.rs`.
+//! **Or non-Hertzian** (`NormalContact::KikPiotrowski`, the default of `CurvingParams`): one
+//! contact per run of overlapping samples, its load, patch and mean contact from
+//! `kik_piotrowski.rs`.
 //!
 //! **Tangential contact**: FASTSIM on the Hertz patch at N with constant mu
 //! (`contact_fastsim::fastsim`), on the rigid creepages of profile-contact; force on the wheel

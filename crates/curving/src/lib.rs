@@ -10,15 +10,17 @@
 //! - **Geometry and creepages** from the profiles (`profile_contact::Wheelset::contacts_at`):
 //!   every contact of each wheel (tread, flange, flange back on a guard) at the wheelset's
 //!   lateral shift, yaw, roll and height.
-//! - **Normal contact, elastic**: each contact's normal force from its penetration by Hertz,
-//!   `N = (delta / c_H)^(3/2)` (Johnson, Contact Mechanics, 1985, Sect. 4.2, eqs.
-//!   4.39-4.41), so two-point contact on both wheels (flange and flange back on a grooved
-//!   rail's guard) is determinate.
-//! - **Or non-Hertzian** ([`NormalContact::KikPiotrowski`] in [`CurvingParams`]): Kik and
-//!   Piotrowski's approximate method (Vehicle System Dynamics 46, 2008) integrated over each
-//!   run of overlapping samples, continuous in the pose through conformal contact (a flange
-//!   root on a gauge-corner fillet); with it the paper's 18 m curve converges for a rigid
-//!   bogie.
+//! - **Normal contact, elastic**: each contact's normal force from the overlap of the
+//!   undeformed profiles, so two-point contact on both wheels (flange and flange back on a
+//!   grooved rail's guard) is determinate. By default ([`CurvingParams::default`])
+//!   **non-Hertzian**, [`NormalContact::KikPiotrowski`]: Kik and Piotrowski's approximate
+//!   method (Vehicle System Dynamics 46, 2008) integrated over each run of overlapping
+//!   samples, continuous in the pose through conformal contact (a flange root on a
+//!   gauge-corner fillet); with it the paper's 18 m curve converges for every bogie tried.
+//! - **Or Hertz** ([`NormalContact::Hertz`], the default until issue 19): at each gap
+//!   minimum `N = (delta / c_H)^(3/2)` (Johnson, Contact Mechanics, 1985, Sect. 4.2, eqs.
+//!   4.39-4.41); about 13 times faster on a gentle curve, but it does not converge on the
+//!   paper's 18 m curve (docs/curving.md, Limitations).
 //! - **Tangential**: FASTSIM (`contact_fastsim`) on each Hertz patch with constant mu, spin
 //!   included, in the contact's tangent plane, resolved into the track frame by the contact
 //!   angle.
