@@ -139,7 +139,8 @@ pub const PENETRATION_FACTOR: [f64; 2] = [0.3, 0.8];
 /// How a contact's normal force follows from the overlap of the undeformed profiles
 /// (docs/curving.md, "Normal contact"). The default of [`CurvingParams`] is
 /// [`NormalContact::KIK_PIOTROWSKI`]: the method made for non-Hertzian wheel/rail contact,
-/// with which the solver converges on the paper's 18 m curve where Hertz does not.
+/// with which the solver converges on the paper's 18 m curve at every design point for
+/// every bogie tried (Hertz: not for every bogie).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum NormalContact {

@@ -44,7 +44,7 @@ fn straight_track_tread_contacts_agree_with_hertz() {
 }
 
 /// The paper's 18 m curve (to the left) with a rigid tram bogie converges with the
-/// non-Hertzian contact (it does not with Hertz: docs/curving.md, Limitations): residuals
+/// non-Hertzian contact (with Hertz only since dip19: docs/curving.md, Limitations): residuals
 /// within the tolerances, the leading axle's angle of attack at least L/(2R) (the rigid
 /// wheelbase's geometric bound, issue 19; 0.3 mm / L margin as in angle_of_attack_bounds.rs),
 /// the leading inner (left) wheel on tread and guard (flange back), which steers the

@@ -16,10 +16,10 @@
 //!   lateral creepage of the leading treads is about minus the angle of attack
 //!   (`-psi / cos(theta)`, Wickens 2003, Sect. 2.4).
 //!
-//! The test runs at 50 m with either normal contact: Hertz (the option) converges on the
-//! derived tram wheel down to R = 50 m with a rigid bogie, not on the paper's 18 m
-//! (docs/curving.md, "Limitations": the near-conformal flange root); Kik-Piotrowski (the
-//! default) at 18 m is `kik_piotrowski_curve.rs`.
+//! The test runs at 50 m with either normal contact: Hertz (the option) did not converge
+//! on the paper's 18 m before profile-contact's adaptive locus and still does not at every
+//! design point for every bogie (docs/curving.md, "Limitations": the near-conformal flange
+//! root); Kik-Piotrowski (the default) at 18 m is `kik_piotrowski_curve.rs`.
 
 mod common;
 

@@ -56,8 +56,8 @@ pub struct CurveFile {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum NormalContactSpec {
-    /// Hertz at each contact of the contact search (an option; it does not converge on the
-    /// paper's 18 m curve: docs/curving.md, Limitations).
+    /// Hertz at each contact of the contact search (an option; on the paper's 18 m curve it
+    /// converges at fewer design points: docs/curving.md, Limitations).
     Hertz,
     /// Kik and Piotrowski's non-Hertzian method (eps = 0.55) over each overlap region:
     /// smooth through conformal contact (a flange root on a gauge-corner fillet). The

@@ -257,8 +257,8 @@ fn the_18m_example_converges_at_every_design_point() {
 }
 
 /// Kik and Piotrowski's contact is the default (issue 19): the default tram bogie's 18 m
-/// file without `normal_contact` converges at every design point (Hertz converges at none
-/// there: docs/curving.md, Limitations), and `curving.json` echoes the default it used.
+/// file without `normal_contact` converges at every design point (Hertz at 3 of the 9:
+/// docs/curving.md, Limitations), and `curving.json` echoes the default it used.
 #[test]
 fn the_18m_file_without_normal_contact_converges_on_the_default() {
     let example = concat!(
