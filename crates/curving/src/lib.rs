@@ -19,7 +19,7 @@
 //!   gauge-corner fillet); with it the paper's 18 m curve converges for every bogie tried.
 //! - **Or Hertz** ([`NormalContact::Hertz`], the default until issue 19): at each gap
 //!   minimum `N = (delta / c_H)^(3/2)` (Johnson, Contact Mechanics, 1985, Sect. 4.2, eqs.
-//!   4.39-4.41); about 13 times faster on a gentle curve, but on the paper's 18 m curve it
+//!   4.39-4.41); 5-13 times faster on a gentle curve, but on the paper's 18 m curve it
 //!   converges at only some design points for the default bogie (docs/curving.md,
 //!   Limitations).
 //! - **Tangential**: FASTSIM (`contact_fastsim`) on each Hertz patch with constant mu, spin
