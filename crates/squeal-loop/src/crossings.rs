@@ -118,8 +118,9 @@ where
     // The coarse grid is known in advance: its matrices are solved [`LANES`] at a time.
     let grid = initial_grid(f_min_hz, f_max_hz, poles, params);
     let mut samples: Vec<Sample> = Vec::with_capacity(grid.len());
+    // One group for the whole grid (`solve_into` empties it): not zeroed per chunk.
+    let mut group = Group::default();
     for chunk in grid.chunks(LANES) {
-        let mut group = Group::default();
         for &f in chunk {
             out.evaluations += 1;
             if let Some((m, n)) = g(2.0 * PI * f) {

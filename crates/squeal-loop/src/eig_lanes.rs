@@ -6,25 +6,30 @@
 //! Wilkinson shifts, deflation on squares; Golub & Van Loan, *Matrix Computations*, 4th ed.,
 //! Alg. 7.4.2 and 7.5.1), with every entry a vector of one value per matrix. Why: one 6×6
 //! solve is bound by the latency of its chain of rotations (each needs a square root and a
-//! division of the previous one's result), so a second matrix in the other lanes is nearly
-//! free, and the lanes fill 4-wide registers where the CPU has them (pulp's runtime
+//! division of the previous one's result), so more matrices in the other lanes are nearly
+//! free; eight lanes fill two 4-wide registers where the CPU has them (pulp's runtime
 //! dispatch, as in contact-fastsim; no fused operations, so the bits are the same on any
-//! CPU).
+//! CPU), two independent chains in flight (eight lanes took 4 % less CPU than four over
+//! rigid60's sweep: docs/performance.md).
 //!
-//! What lock-step changes: each QR step runs on the union of the lanes' active windows, with
-//! each lane's own shift. A lane's deflated rows below its window and its blocks above it
-//! (split off by a subdiagonal set to exactly zero) take the same unitary step, whose
-//! rotation at a zero subdiagonal is the identity: a similarity that keeps their eigenvalues
-//! (the deflated ones are read out before, at deflation). Every subdiagonal that passes the
-//! deflation test is set to zero, not only the lowest. The shifts, deflations and iteration
-//! counts of a lane depend on its own matrix only, so a matrix's eigenvalues are the same
-//! bits whichever matrices share its group (tested).
+//! What lock-step changes: each QR step runs on the union of the lanes' active windows, each
+//! lane with its own shift on its own window and the identity elsewhere (no shift on the
+//! diagonal outside it, rotations c = 1, s = 0), so that a lane's deflated rows below its
+//! window and its blocks above it (split off by a subdiagonal set to exactly zero) keep
+//! their values (up to the sign of a zero). Every subdiagonal that passes the deflation test
+//! is set to zero, not only the lowest. The shifts, deflations and iteration counts of a
+//! lane depend on its own matrix only, and so does every value its eigenvalues are read
+//! from: a matrix's eigenvalues are the same bits whichever matrices share its group
+//! (tested, also on matrices with split-off blocks beside full ones). (Before the mask, the
+//! blocks above a lane's window took its lane-mates' steps with its own shift: a unitary
+//! similarity that kept their eigenvalues but not always their last bits, so regrouping the
+//! grid, four lanes to eight, moved Re λ of rigid60's crossings by up to 2.2e-16.)
 
 use crate::eig_small::{EPS2, MAX_N, SmallMat, givens, safe_range_factor, wilkinson};
 use num_complex::Complex64 as C;
 
 /// Matrices solved at once.
-pub const LANES: usize = 4;
+pub const LANES: usize = 8;
 
 type V = [f64; LANES];
 
@@ -118,6 +123,8 @@ fn solve(mats: &[SmallMat], n: usize, out: &mut [[C; MAX_N]; LANES], ok: &mut [b
         zero_negligible_subdiagonals(&mut a, n);
         let (mut lo_all, mut hi_all) = (usize::MAX, 0usize);
         let mut shift = ZC;
+        // Each lane's own active window, rows lo..=h; empty for a finished lane.
+        let mut window = [(usize::MAX, 0usize); LANES];
         for l in 0..LANES {
             // Read out the 1×1 blocks at the bottom of the lane's active window.
             while hi[l] > 0 && (hi[l] == 1 || a[hi[l] - 1][hi[l] - 2].get(l) == C::new(0.0, 0.0)) {
@@ -142,6 +149,7 @@ fn solve(mats: &[SmallMat], n: usize, out: &mut [[C; MAX_N]; LANES], ok: &mut [b
             }
             lo_all = lo_all.min(lo);
             hi_all = hi_all.max(h);
+            window[l] = (lo, h);
             let s = if since[l] % 11 == 10 {
                 // Exceptional shift against cycling.
                 let sub = a[h][h - 1].get(l);
@@ -159,7 +167,7 @@ fn solve(mats: &[SmallMat], n: usize, out: &mut [[C; MAX_N]; LANES], ok: &mut [b
         if hi_all == 0 {
             break;
         }
-        qr_step(&mut a, lo_all, hi_all, &shift);
+        qr_step(&mut a, lo_all, hi_all, &shift, &window);
     }
 }
 
@@ -303,18 +311,42 @@ fn givens_lanes(x: &Cv, y: &Cv) -> (V, Cv) {
     (c, s)
 }
 
-/// One explicitly shifted QR step on rows and columns lo..=hi of every lane, lane l with
-/// shift σ_l: H − σI = QR, H ← RQ + σI.
+/// One explicitly shifted QR step on rows and columns lo..=hi, the union of the lanes' own
+/// windows `window[l]` (rows lo_l..=h_l): lane l with shift σ_l on its window, H − σI = QR,
+/// H ← RQ + σI, and the identity outside it (no shift on its diagonal, rotations c = 1,
+/// s = 0), so that its split-off blocks keep their bits and a lane computes what
+/// [`crate::eigenvalues`] computes for its matrix alone, whatever its lane-mates' windows.
 #[inline(always)]
-fn qr_step(a: &mut Mat, lo: usize, hi: usize, shift: &Cv) {
+fn qr_step(a: &mut Mat, lo: usize, hi: usize, shift: &Cv, window: &[(usize, usize); LANES]) {
+    let inside = |l: usize, i: usize| window[l].0 <= i && i <= window[l].1;
     for (i, row) in a.iter_mut().enumerate().take(hi + 1).skip(lo) {
         let d = &mut row[i];
-        d.re = lanes(|l| d.re[l] - shift.re[l]);
-        d.im = lanes(|l| d.im[l] - shift.im[l]);
+        d.re = lanes(|l| {
+            if inside(l, i) {
+                d.re[l] - shift.re[l]
+            } else {
+                d.re[l]
+            }
+        });
+        d.im = lanes(|l| {
+            if inside(l, i) {
+                d.im[l] - shift.im[l]
+            } else {
+                d.im[l]
+            }
+        });
     }
     let mut rot = [(ZV, ZC); MAX_N];
     for k in lo..hi {
-        let (c, s) = givens_lanes(&a[k][k], &a[k + 1][k]);
+        let (mut c, mut s) = givens_lanes(&a[k][k], &a[k + 1][k]);
+        for l in 0..LANES {
+            // Rotation k mixes rows k and k + 1: inside the window only if both are.
+            if !(inside(l, k) && k < window[l].1) {
+                c[l] = 1.0;
+                s.re[l] = 0.0;
+                s.im[l] = 0.0;
+            }
+        }
         rot[k] = (c, s);
         let (top, bottom) = a.split_at_mut(k + 1);
         let (rk, rk1) = (&mut top[k], &mut bottom[0]);
@@ -348,8 +380,20 @@ fn qr_step(a: &mut Mat, lo: usize, hi: usize, shift: &Cv) {
     }
     for (i, row) in a.iter_mut().enumerate().take(hi + 1).skip(lo) {
         let d = &mut row[i];
-        d.re = lanes(|l| d.re[l] + shift.re[l]);
-        d.im = lanes(|l| d.im[l] + shift.im[l]);
+        d.re = lanes(|l| {
+            if inside(l, i) {
+                d.re[l] + shift.re[l]
+            } else {
+                d.re[l]
+            }
+        });
+        d.im = lanes(|l| {
+            if inside(l, i) {
+                d.im[l] + shift.im[l]
+            } else {
+                d.im[l]
+            }
+        });
     }
 }
 
@@ -380,7 +424,7 @@ mod tests {
         (out, ok)
     }
 
-    /// Random matrices of every size, in groups of one to four: the spectra of faer and of
+    /// Random matrices of every size, in groups of one to [`LANES`]: the spectra of faer and of
     /// the one-matrix solver.
     #[test]
     fn agrees_with_faer_and_the_one_matrix_solver_on_random_matrices() {
@@ -519,20 +563,56 @@ mod tests {
             assert!(ok[0]);
             let mut nan = random(MAX_N, &mut rng);
             nan[2][3] = C::new(f64::NAN, 0.0);
-            let others = [
+            // The NaN matrix third, the rest random at unit scale.
+            let mut others = vec![
                 scaled(&random(MAX_N, &mut rng), 1e-300),
                 scaled(&random(MAX_N, &mut rng), 1e150),
                 nan,
-                random(MAX_N, &mut rng),
             ];
+            while others.len() < LANES - 1 {
+                others.push(random(MAX_N, &mut rng));
+            }
             for lane in 0..LANES {
-                let mut mats: Vec<SmallMat> = others[..LANES - 1].to_vec();
+                let mut mats = others.clone();
                 mats.insert(lane, base);
                 let (out, ok) = solve(&mats, MAX_N);
                 assert!(ok[lane]);
                 assert_eq!(out[lane], alone[0], "lane {lane}");
                 let nan_lane = if lane <= 2 { 3 } else { 2 };
                 assert!(!ok[nan_lane]);
+            }
+        }
+    }
+
+    /// A lane's eigenvalues are the bits of its matrix solved alone, also for matrices that
+    /// split into blocks (block upper triangular: the Hessenberg form keeps the zero
+    /// subdiagonal, and the lower block iterates while the upper one waits) beside full
+    /// ones, whose windows span the whole matrix (the unmasked steps failed this).
+    #[test]
+    fn split_blocks_keep_their_bits_beside_other_lanes() {
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(77);
+        for _ in 0..200 {
+            let n = rng.random_range(1..=MAX_N);
+            let mats: Vec<SmallMat> = (0..LANES)
+                .map(|_| {
+                    let mut a = random(n, &mut rng);
+                    if n > 1 && rng.random::<bool>() {
+                        // Zero below the diagonal blocks split at p.
+                        let p = rng.random_range(1..n);
+                        for row in a.iter_mut().take(n).skip(p) {
+                            for v in row.iter_mut().take(p) {
+                                *v = Z;
+                            }
+                        }
+                    }
+                    a
+                })
+                .collect();
+            let (out, ok) = solve(&mats, n);
+            for (l, m) in mats.iter().enumerate() {
+                let (alone, ok_alone) = solve(std::slice::from_ref(m), n);
+                assert!(ok[l] && ok_alone[0]);
+                assert_eq!(out[l][..n], alone[0][..n], "n {n}, lane {l}");
             }
         }
     }
