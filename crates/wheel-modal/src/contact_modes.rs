@@ -46,6 +46,8 @@ const MAX_DOFS: usize = 8;
 const MAX_PRODUCTS: usize = MAX_DOFS * (MAX_DOFS + 1) / 2;
 /// Entries of the upper triangle of a 4x4 matrix (one contact).
 const PRODUCTS_ONE: usize = 10;
+/// Products summed at once in the modal sum: 2 × 12 accumulators, six AVX2 registers.
+const SUM_CHUNK: usize = 12;
 
 /// A contact-frame mobility matrix over the loop DOFs `[x1 y1 z1 s1 x2 y2 z2 s2]`; with one
 /// contact only the top-left 4x4 block is used (the rest is zero).
@@ -386,10 +388,31 @@ impl ContactModes {
             for l in 0..wm.len() {
                 (hr[l], hi[l]) = factor(wm[l], bm[l]);
             }
-            for ((p, &a), &b) in products.chunks_exact(NP).zip(&hr).zip(&hi) {
-                for k in 0..NP {
-                    re[k] += a * p[k];
-                    im[k] += b * p[k];
+            // The products in chunks of [`SUM_CHUNK`], each summed over the block's poles:
+            // its accumulators stay in registers (all 2 × 36 of two contacts were 18 AVX2
+            // registers, more than the 16 there are). Every sum still runs over the poles in
+            // order, so the bits are those of the pole-by-pole loop.
+            let poles = wm.len();
+            let mut k0 = 0;
+            while k0 + SUM_CHUNK <= NP {
+                let mut r: [f64; SUM_CHUNK] = std::array::from_fn(|k| re[k0 + k]);
+                let mut i: [f64; SUM_CHUNK] = std::array::from_fn(|k| im[k0 + k]);
+                for l in 0..poles {
+                    let p = &products[l * NP + k0..l * NP + k0 + SUM_CHUNK];
+                    for k in 0..SUM_CHUNK {
+                        r[k] += hr[l] * p[k];
+                        i[k] += hi[l] * p[k];
+                    }
+                }
+                re[k0..k0 + SUM_CHUNK].copy_from_slice(&r);
+                im[k0..k0 + SUM_CHUNK].copy_from_slice(&i);
+                k0 += SUM_CHUNK;
+            }
+            for l in 0..poles {
+                let p = &products[l * NP..(l + 1) * NP];
+                for k in k0..NP {
+                    re[k] += hr[l] * p[k];
+                    im[k] += hi[l] * p[k];
                 }
             }
         }
