@@ -9,9 +9,10 @@
 //!   track) with its wheel truncated to 60 modes (rigid transfer) and whole (473 modes, FE
 //!   field shapes).
 //!
-//! The lanes solver (`eig_lanes`, four matrices at once: the scan's coarse grid) is timed on
-//! the same 200 matrices as the one-at-a-time solver and faer; the closed-loop pole Newton
-//! on its own over the nominal rigid60 case's crossings.
+//! The lanes solver (`eig_lanes`, [`LANES`] matrices at once: the scan's coarse grid) is
+//! timed on the same 200 matrices as the one-at-a-time solver and faer; the wheel's modal
+//! sum alone (60 modes, two contacts: its share of G(ω)); the closed-loop pole Newton on its
+//! own over the nominal rigid60 case's crossings.
 //!
 //! The eigensolver before issue 15 is measured by running this bench at commit fa95b3e
 //! (`docs/performance.md`), not kept here.
@@ -113,7 +114,7 @@ fn bench(c: &mut Criterion) {
         },
     );
     c.bench_function(
-        "eigenvalues 6x6, 200 G(w) over 100 Hz - 5 kHz, four at a time (eig_lanes)",
+        &format!("eigenvalues 6x6, 200 G(w) over 100 Hz - 5 kHz, {LANES} at a time (eig_lanes)"),
         |b| {
             b.iter(|| {
                 for group in gs.chunks(LANES) {
@@ -126,6 +127,13 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
+    c.bench_function("wheel modal sum, rigid60 (60 modes, two contacts)", |b| {
+        let mut y = [[C::new(0.0, 0.0); 8]; 8];
+        b.iter(|| {
+            r60_model.wheel().mobility(black_box(w), &mut y).unwrap();
+            black_box(&y);
+        })
+    });
     c.bench_function("G(w), rigid60 (60 modes, rigid rail)", |b| {
         b.iter(|| r60_model.open_loop(black_box(w)).unwrap())
     });

@@ -9,7 +9,7 @@
 //! division of the previous one's result), so more matrices in the other lanes are nearly
 //! free; eight lanes fill two 4-wide registers where the CPU has them (pulp's runtime
 //! dispatch, as in contact-fastsim; no fused operations, so the bits are the same on any
-//! CPU), two independent chains in flight (eight lanes took 4 % less CPU than four over
+//! CPU), two independent chains in flight (eight lanes took 6 % less CPU than four over
 //! rigid60's sweep: docs/performance.md).
 //!
 //! What lock-step changes: each QR step runs on the union of the lanes' active windows, each
