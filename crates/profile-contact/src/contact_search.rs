@@ -287,40 +287,54 @@ struct Locus<'a> {
     wheel: Cow<'a, [WheelPoint]>,
     /// `[cos, tan]` of each point's profile angle.
     trig: Cow<'a, [[f64; 2]]>,
+    /// The side-frame locus points [`Locus::new`] computed to measure chords, reused by
+    /// [`gap_of`] (outer `None`: not computed; inner `None`: no locus point). Empty without
+    /// yaw.
+    known: Vec<Option<Option<[f64; 3]>>>,
 }
 
 impl<'a> Locus<'a> {
     fn new(side: &'a PlacedSide, sp: &SidePose) -> Result<Self, GeometryError> {
-        let borrowed = Locus {
+        let mut borrowed = Locus {
             side,
             wheel: Cow::Borrowed(&side.wheel),
             trig: Cow::Borrowed(&side.wheel_trig),
+            known: Vec::new(),
         };
         // Without yaw the locus is the profile, its chords at most the profile sampling.
         if sp.yaw == 0.0 {
             return Ok(borrowed);
         }
-        let w = &side.wheel;
-        let points: Vec<Option<[f64; 3]>> = (0..w.len())
-            .map(|k| {
-                let [c, t] = side.wheel_trig[k];
+        let (w, trig) = (&side.wheel, &side.wheel_trig);
+        let mut known: Vec<Option<Option<[f64; 3]>>> = vec![None; w.len()];
+        let mut point = |k: usize| {
+            *known[k].get_or_insert_with(|| {
+                let [c, t] = trig[k];
                 sp.locus_with(&w[k], c, t).map(|l| l.p)
             })
-            .collect();
-        // Subdivisions of each interval k..k+1 (1: none).
-        let parts: Vec<usize> = points
-            .windows(2)
-            .map(|pq| match (pq[0], pq[1]) {
-                (Some(p), Some(q)) => {
-                    let d = [0, 1, 2].map(|i| q[i] - p[i]);
-                    let chord = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                    ((chord / LOCUS_SPACING_M).ceil() as usize).max(1)
+        };
+        // Subdivisions of each interval k..k+1 (1: none); the exact chord only where the
+        // cheap bound does not keep it within the spacing.
+        let parts: Vec<usize> = (0..w.len() - 1)
+            .map(|k| {
+                if chord_bound_sq(sp, &w[k], trig[k], &w[k + 1], trig[k + 1])
+                    .is_none_or(|b| b < CHORD_BOUND_BELOW * LOCUS_SPACING_M * LOCUS_SPACING_M)
+                {
+                    return 1;
                 }
-                _ => 1,
+                match (point(k), point(k + 1)) {
+                    (Some(p), Some(q)) => {
+                        let d = [0, 1, 2].map(|i| q[i] - p[i]);
+                        let chord = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                        ((chord / LOCUS_SPACING_M).ceil() as usize).max(1)
+                    }
+                    _ => 1,
+                }
             })
             .collect();
         let inserted: usize = parts.iter().map(|n| n - 1).sum();
         if inserted == 0 {
+            borrowed.known = known;
             return Ok(borrowed);
         }
         if inserted > LOCUS_INSERTIONS {
@@ -332,28 +346,71 @@ impl<'a> Locus<'a> {
                 iterations: LOCUS_INSERTIONS,
             });
         }
-        let mut wheel = Vec::with_capacity(w.len() + inserted);
+        let total = w.len() + inserted;
+        let mut wheel = Vec::with_capacity(total);
+        let mut refined_trig = Vec::with_capacity(total);
+        let mut refined_known = Vec::with_capacity(total);
+        let mut push = |p: WheelPoint, t: [f64; 2], l: Option<Option<[f64; 3]>>| {
+            wheel.push(p);
+            refined_trig.push(t);
+            refined_known.push(l);
+        };
         for (k, &n) in parts.iter().enumerate() {
-            wheel.push(w[k]);
+            push(w[k], trig[k], known[k]);
             for i in 1..n {
-                wheel.push(between(&w[k], &w[k + 1], i as f64 / n as f64));
+                let p = between(&w[k], &w[k + 1], i as f64 / n as f64);
+                push(p, [p.delta.cos(), p.delta.tan()], None);
             }
         }
-        wheel.push(w[w.len() - 1]);
-        let trig = wheel
-            .iter()
-            .map(|p| [p.delta.cos(), p.delta.tan()])
-            .collect();
+        let last = w.len() - 1;
+        push(w[last], trig[last], known[last]);
         Ok(Locus {
             side,
             wheel: Cow::Owned(wheel),
-            trig: Cow::Owned(trig),
+            trig: Cow::Owned(refined_trig),
+            known: refined_known,
         })
     }
 
     fn len(&self) -> usize {
         self.wheel.len()
     }
+}
+
+/// [`chord_bound_sq`] below this fraction of `LOCUS_SPACING_M^2` skips the exact chord: the
+/// bound and the chord are each computed with relative rounding errors near 1e-12 (locus
+/// points about 1 m from the origin, chords near 0.1 mm), far inside this margin.
+const CHORD_BOUND_BELOW: f64 = 1.0 - 1e-6;
+
+/// An upper bound on the squared chord between the locus points of wheel points `a` and `b`
+/// (`[cos, tan]` of their profile angles given), `None` where either has no locus point.
+///
+/// The locus point is `c + R (r sin b, s, r cos b)` with `R` a rotation and
+/// `b = asin(x) - b0`, `x = -k tan(delta)` (`SidePose::locus_with`), so the chord is that of
+/// `(r sin b, s, r cos b)`: `|chord|^2 = ds^2 + |r_b e^(i b_b) - r_a e^(i b_a)|^2`, and
+/// `|r_b e^(i b_b) - r_a e^(i b_a)| <= |dr| + r_a |db|` (the triangle inequality and
+/// `|e^(i b_b) - e^(i b_a)| = 2 |sin(db / 2)| <= |db|`). By the mean value theorem,
+/// `|db| = |asin(x_b) - asin(x_a)| <= |dx| / sqrt(1 - m^2)` with `m = max(|x_a|, |x_b|)`
+/// (`asin'` grows with `|x|`), and `(u + v)^2 <= 2 u^2 + 2 v^2`: the bound is
+/// `ds^2 + 2 dr^2 + 2 r_a^2 dx^2 / (1 - m^2)`, a few multiplications and one division, no
+/// trigonometry. It is tight where the chord matters: on a steep face `dx` (the change of
+/// `tan(delta)` over the sample, `sec^2(delta)` times the profile curvature times the
+/// sample spacing, times `k ~ psi`) dominates.
+fn chord_bound_sq(
+    sp: &SidePose,
+    a: &WheelPoint,
+    [cos_a, tan_a]: [f64; 2],
+    b: &WheelPoint,
+    [cos_b, tan_b]: [f64; 2],
+) -> Option<f64> {
+    let (xa, xb) = (-sp.k * tan_a, -sp.k * tan_b);
+    // The same conditions as `locus_with`: no locus point, no chord.
+    if cos_a <= 0.0 || cos_b <= 0.0 || xa.abs() >= 1.0 || xb.abs() >= 1.0 {
+        return None;
+    }
+    let m = xa.abs().max(xb.abs());
+    let (ds, dr, dx) = (b.s - a.s, b.r - a.r, xb - xa);
+    Some(ds * ds + 2.0 * dr * dr + 2.0 * a.r * a.r * dx * dx / (1.0 - m * m))
 }
 
 /// The wheel point at the fraction `f` from `a` to `b` (each quantity linear: the profile's
@@ -379,15 +436,21 @@ fn gaps(locus: &Locus, sp: &SidePose, how: RailInterpolation) -> Vec<f64> {
 /// The gap of locus point `k` (infinite where there is none), the rail interval searched
 /// from `hint`.
 fn gap_of(locus: &Locus, sp: &SidePose, how: RailInterpolation, k: usize, hint: &mut usize) -> f64 {
-    let [cos_delta, tan_delta] = locus.trig[k];
-    sp.locus_with(&locus.wheel[k], cos_delta, tan_delta)
-        .and_then(|l| {
-            locus
-                .side
-                .rail_near(l.p[1], how, hint)
-                .map(|rail| rail.z - l.p[2])
-        })
-        .unwrap_or(f64::INFINITY)
+    let p = match locus.known.get(k) {
+        Some(&Some(known)) => known,
+        _ => {
+            let [cos_delta, tan_delta] = locus.trig[k];
+            sp.locus_with(&locus.wheel[k], cos_delta, tan_delta)
+                .map(|l| l.p)
+        }
+    };
+    p.and_then(|p| {
+        locus
+            .side
+            .rail_near(p[1], how, hint)
+            .map(|rail| rail.z - p[2])
+    })
+    .unwrap_or(f64::INFINITY)
 }
 
 /// Every [`COARSE_STRIDE`]-th sample of the elastic search is evaluated first.
@@ -942,5 +1005,62 @@ mod tests {
             }
         }
         assert!(found > 20, "{found}");
+    }
+
+    /// The cheap chord bound is never below the chord it stands for (so the refined locus
+    /// is the one every exact chord gives): every interval of the tram wheel on 60R2 and of
+    /// S1002 on UIC60 1:40, both sides, shifts across the flangeway, yaws of +-30 mrad,
+    /// rolls of +-20 mrad. The exact chord exceeds the spacing somewhere (the bound is
+    /// exercised where it matters), and the bound skips most intervals (it saves work).
+    #[test]
+    fn chord_bound_is_never_below_the_chord() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+        let profile = |name: &str, kind| {
+            crate::Profile::new(&crate::read_profile_file(&dir.join(name), kind).unwrap()).unwrap()
+        };
+        let manchester = Wheelset::new(
+            &profile("MBench_S1002_v3.prw", crate::ProfileKind::Wheel),
+            &profile("MBench_UIC60_v3.prr", crate::ProfileKind::Rail),
+            &crate::TrackSetup::manchester(),
+        )
+        .unwrap();
+        let (mut long, mut skipped, mut intervals) = (0, 0, 0);
+        for ws in [Wheelset::tram_60r2().unwrap(), manchester] {
+            for y in [-0.008, 0.0, 0.006] {
+                for yaw in [-0.03, -0.01, -0.001, 0.001, 0.01, 0.03] {
+                    for roll in [-0.02, 0.0, 0.02] {
+                        let pose = Pose {
+                            lateral_m: y,
+                            yaw_rad: yaw,
+                        };
+                        for side in Side::BOTH {
+                            let sp = SidePose::new(side, &pose, roll, -0.4);
+                            let placed = &ws.sides[index(side)];
+                            let (w, t) = (&placed.wheel, &placed.wheel_trig);
+                            for k in 0..w.len() - 1 {
+                                let bound = chord_bound_sq(&sp, &w[k], t[k], &w[k + 1], t[k + 1]);
+                                let exact = sp.locus(&w[k]).zip(sp.locus(&w[k + 1]));
+                                assert_eq!(bound.is_some(), exact.is_some(), "{k}");
+                                let (Some(bound), Some((p, q))) = (bound, exact) else {
+                                    continue;
+                                };
+                                intervals += 1;
+                                let chord_sq: f64 = (0..3).map(|i| (q.p[i] - p.p[i]).powi(2)).sum();
+                                assert!(
+                                    chord_sq <= bound,
+                                    "y {y} yaw {yaw} roll {roll} {side:?} {k}: {chord_sq} > {bound}"
+                                );
+                                long += usize::from(chord_sq > LOCUS_SPACING_M.powi(2));
+                                skipped += usize::from(
+                                    bound < CHORD_BOUND_BELOW * LOCUS_SPACING_M.powi(2),
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(long > 100, "{long}");
+        assert!(skipped > intervals / 2, "{skipped} of {intervals}");
     }
 }
