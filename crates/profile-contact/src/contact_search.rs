@@ -46,6 +46,10 @@
 //! the locus is the profile's samples, the results bit-identical to the unrefined locus.
 //! Every path (the rest roll, [`Wheelset::contacts_at`], [`Wheelset::overlap_runs_at`])
 //! searches the same refined locus; its sample indices are the locus's, not the profile's.
+//! The exact chord is computed only where a cheap upper bound (`chord_bound_sq`: the
+//! locus formula's `asin` bounded by the mean value theorem, no trigonometry) exceeds the
+//! spacing, and the locus points computed for it are kept for the gaps: the same refined
+//! locus for a fraction of the cost.
 //!
 //! **Every contact:** each local minimum of the gap along a wheel's locus that is at most
 //! the setup's `gap_tolerance` (the lowest one is at 0), two minima being separate contacts
@@ -288,9 +292,9 @@ struct Locus<'a> {
     /// `[cos, tan]` of each point's profile angle.
     trig: Cow<'a, [[f64; 2]]>,
     /// The side-frame locus points [`Locus::new`] computed to measure chords, reused by
-    /// [`gap_of`] (outer `None`: not computed; inner `None`: no locus point). Empty without
-    /// yaw.
-    known: Vec<Option<Option<[f64; 3]>>>,
+    /// [`gap_of`] ([`UNKNOWN`] where not computed or there is no locus point, which
+    /// `locus_with` finds before any trigonometry). Empty without yaw.
+    known: Vec<[f64; 3]>,
 }
 
 impl<'a> Locus<'a> {
@@ -306,12 +310,13 @@ impl<'a> Locus<'a> {
             return Ok(borrowed);
         }
         let (w, trig) = (&side.wheel, &side.wheel_trig);
-        let mut known: Vec<Option<Option<[f64; 3]>>> = vec![None; w.len()];
+        let mut known = vec![UNKNOWN; w.len()];
         let mut point = |k: usize| {
-            *known[k].get_or_insert_with(|| {
+            if known[k][0].is_nan() {
                 let [c, t] = trig[k];
-                sp.locus_with(&w[k], c, t).map(|l| l.p)
-            })
+                known[k] = sp.locus_with(&w[k], c, t).map(|l| l.p)?;
+            }
+            Some(known[k])
         };
         // Subdivisions of each interval k..k+1 (1: none); the exact chord only where the
         // cheap bound does not keep it within the spacing.
@@ -350,7 +355,7 @@ impl<'a> Locus<'a> {
         let mut wheel = Vec::with_capacity(total);
         let mut refined_trig = Vec::with_capacity(total);
         let mut refined_known = Vec::with_capacity(total);
-        let mut push = |p: WheelPoint, t: [f64; 2], l: Option<Option<[f64; 3]>>| {
+        let mut push = |p: WheelPoint, t: [f64; 2], l: [f64; 3]| {
             wheel.push(p);
             refined_trig.push(t);
             refined_known.push(l);
@@ -359,7 +364,7 @@ impl<'a> Locus<'a> {
             push(w[k], trig[k], known[k]);
             for i in 1..n {
                 let p = between(&w[k], &w[k + 1], i as f64 / n as f64);
-                push(p, [p.delta.cos(), p.delta.tan()], None);
+                push(p, [p.delta.cos(), p.delta.tan()], UNKNOWN);
             }
         }
         let last = w.len() - 1;
@@ -376,6 +381,11 @@ impl<'a> Locus<'a> {
         self.wheel.len()
     }
 }
+
+/// A locus point not computed or absent (24 bytes where an `Option<Option<[f64; 3]>>` takes
+/// 32: with it the refined locus's vectors cost the 18 m curving example 856 000 page
+/// faults, 2.7 s of system time; 312 000 with this, 8 000 before the cache).
+const UNKNOWN: [f64; 3] = [f64::NAN; 3];
 
 /// [`chord_bound_sq`] below this fraction of `LOCUS_SPACING_M^2` skips the exact chord: the
 /// bound and the chord are each computed with relative rounding errors near 1e-12 (locus
@@ -437,7 +447,7 @@ fn gaps(locus: &Locus, sp: &SidePose, how: RailInterpolation) -> Vec<f64> {
 /// from `hint`.
 fn gap_of(locus: &Locus, sp: &SidePose, how: RailInterpolation, k: usize, hint: &mut usize) -> f64 {
     let p = match locus.known.get(k) {
-        Some(&Some(known)) => known,
+        Some(&p) if !p[0].is_nan() => Some(p),
         _ => {
             let [cos_delta, tan_delta] = locus.trig[k];
             sp.locus_with(&locus.wheel[k], cos_delta, tan_delta)
