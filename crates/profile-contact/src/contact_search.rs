@@ -291,10 +291,10 @@ struct Locus<'a> {
     wheel: Cow<'a, [WheelPoint]>,
     /// `[cos, tan]` of each point's profile angle.
     trig: Cow<'a, [[f64; 2]]>,
-    /// The side-frame locus points [`Locus::new`] computed to measure chords, reused by
-    /// [`gap_of`] ([`UNKNOWN`] where not computed or there is no locus point, which
+    /// `[y, z]` of the side-frame locus points [`Locus::new`] computed to measure chords,
+    /// reused by [`gap_of`] (NaN where not computed or there is no locus point, which
     /// `locus_with` finds before any trigonometry). Empty without yaw.
-    known: Vec<[f64; 3]>,
+    known: Vec<[f64; 2]>,
 }
 
 impl<'a> Locus<'a> {
@@ -339,7 +339,7 @@ impl<'a> Locus<'a> {
             .collect();
         let inserted: usize = parts.iter().map(|n| n - 1).sum();
         if inserted == 0 {
-            borrowed.known = known;
+            borrowed.known = known.iter().map(|p| [p[1], p[2]]).collect();
             return Ok(borrowed);
         }
         if inserted > LOCUS_INSERTIONS {
@@ -358,7 +358,7 @@ impl<'a> Locus<'a> {
         let mut push = |p: WheelPoint, t: [f64; 2], l: [f64; 3]| {
             wheel.push(p);
             refined_trig.push(t);
-            refined_known.push(l);
+            refined_known.push([l[1], l[2]]);
         };
         for (k, &n) in parts.iter().enumerate() {
             push(w[k], trig[k], known[k]);
@@ -382,9 +382,10 @@ impl<'a> Locus<'a> {
     }
 }
 
-/// A locus point not computed or absent (24 bytes where an `Option<Option<[f64; 3]>>` takes
-/// 32: with it the refined locus's vectors cost the 18 m curving example 856 000 page
-/// faults, 2.7 s of system time; 312 000 with this, 8 000 before the cache).
+/// A locus point not computed or absent in [`Locus::new`]'s cache (the locus keeps only its
+/// `[y, z]`: with `Option<Option<[f64; 3]>>` for all three the refined locus's vectors cost
+/// the 18 m curving example 856 000 page faults, 2.7 s of system time; 103 000 with this,
+/// 8 000 before the cache).
 const UNKNOWN: [f64; 3] = [f64::NAN; 3];
 
 /// [`chord_bound_sq`] below this fraction of `LOCUS_SPACING_M^2` skips the exact chord: the
@@ -446,21 +447,16 @@ fn gaps(locus: &Locus, sp: &SidePose, how: RailInterpolation) -> Vec<f64> {
 /// The gap of locus point `k` (infinite where there is none), the rail interval searched
 /// from `hint`.
 fn gap_of(locus: &Locus, sp: &SidePose, how: RailInterpolation, k: usize, hint: &mut usize) -> f64 {
-    let p = match locus.known.get(k) {
-        Some(&p) if !p[0].is_nan() => Some(p),
+    let yz = match locus.known.get(k) {
+        Some(&[y, z]) if !y.is_nan() => Some([y, z]),
         _ => {
             let [cos_delta, tan_delta] = locus.trig[k];
             sp.locus_with(&locus.wheel[k], cos_delta, tan_delta)
-                .map(|l| l.p)
+                .map(|l| [l.p[1], l.p[2]])
         }
     };
-    p.and_then(|p| {
-        locus
-            .side
-            .rail_near(p[1], how, hint)
-            .map(|rail| rail.z - p[2])
-    })
-    .unwrap_or(f64::INFINITY)
+    yz.and_then(|[y, z]| locus.side.rail_near(y, how, hint).map(|rail| rail.z - z))
+        .unwrap_or(f64::INFINITY)
 }
 
 /// Every [`COARSE_STRIDE`]-th sample of the elastic search is evaluated first.
