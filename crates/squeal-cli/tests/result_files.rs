@@ -3,6 +3,10 @@
 //! manifest's sizes and SHA-256 match the files, a foreign folder is refused without
 //! --force, and a run killed while writing leaves no manifest.json.
 
+#[allow(dead_code)]
+mod common;
+
+use common::files;
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
@@ -36,25 +40,6 @@ fn ok(out: &Output) {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-}
-
-/// Every file under `dir` (relative, `/`-separated), hidden ones included.
-fn files(dir: &Path) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel = p.strip_prefix(dir).unwrap().to_string_lossy();
-                out.push(rel.replace('\\', "/"));
-            }
-        }
-    }
-    out.sort();
-    out
 }
 
 /// The manifest lists exactly the other files of the folder, with their true sizes and

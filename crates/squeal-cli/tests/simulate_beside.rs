@@ -2,6 +2,9 @@
 //! of the sequential path (`run_case` then `write_case`, the Python package's), byte for
 //! byte, whatever the number of threads.
 
+#[allow(dead_code)]
+mod common;
+
 use serde_json::Value;
 use squeal_cli::result_set::ResultSet;
 use squeal_cli::scenario_source;
@@ -25,20 +28,14 @@ fn temp(name: &str) -> PathBuf {
 /// Every file under `dir` but the manifest (which records the command line), as (relative
 /// path, bytes), and the manifest's file list.
 fn contents(dir: &Path) -> (Vec<(String, Vec<u8>)>, Value) {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.file_name().unwrap() != "manifest.json" {
-                let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
-                out.push((rel, std::fs::read(&p).unwrap()));
-            }
-        }
-    }
-    out.sort();
+    let out = common::files(dir)
+        .into_iter()
+        .filter(|rel| Path::new(rel).file_name().unwrap() != "manifest.json")
+        .map(|rel| {
+            let bytes = std::fs::read(dir.join(&rel)).unwrap();
+            (rel, bytes)
+        })
+        .collect();
     let manifest: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
     (out, manifest["files"].clone())

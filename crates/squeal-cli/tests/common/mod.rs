@@ -79,3 +79,24 @@ pub fn manifest_paths(dir: &Path) -> Vec<String> {
         .map(|f| f["path"].as_str().unwrap().to_owned())
         .collect()
 }
+
+/// Every file under `dir` (relative, `/`-separated, sorted), hidden ones included.
+// Not every test file that includes this module walks a result folder.
+#[allow(dead_code)]
+pub fn files(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().to_string_lossy();
+                out.push(rel.replace('\\', "/"));
+            }
+        }
+    }
+    out.sort();
+    out
+}
