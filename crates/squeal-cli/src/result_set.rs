@@ -132,12 +132,7 @@ impl ResultSet {
     /// Writes `bytes` to `rel` (a relative path inside the set's folder) through a temporary
     /// file, and lists it in the manifest.
     pub fn write(&mut self, rel: &str, bytes: &[u8]) -> Result<()> {
-        let target = self.path_of(rel)?;
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent)
-                .with_context(|| format!("creating {}", parent.display()))?;
-        }
-        self.journal(rel)?;
+        let target = self.prepare(rel)?;
         write_atomically(&target, bytes)?;
         self.add_entry(FileEntry {
             path: rel.to_owned(),
@@ -145,6 +140,18 @@ impl ResultSet {
             sha256: sha256_hex(bytes),
         });
         Ok(())
+    }
+
+    /// The target path of `rel`, its folder made and the name journaled before anything is
+    /// written under it (so that an interrupted run's files are found and removed).
+    fn prepare(&self, rel: &str) -> Result<PathBuf> {
+        let target = self.path_of(rel)?;
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        self.journal(rel)?;
+        Ok(target)
     }
 
     /// Lists a written file in the manifest (replacing an earlier entry of the same path).
@@ -196,12 +203,7 @@ impl ResultSet {
     /// end only the rename and the manifest entry remain. The same file, entry and checks as
     /// [`write_csv`](Self::write_csv) of the whole text.
     pub fn stream_csv(&self, rel: &str) -> Result<StreamedCsv> {
-        let target = self.path_of(rel)?;
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent)
-                .with_context(|| format!("creating {}", parent.display()))?;
-        }
-        self.journal(rel)?;
+        let target = self.prepare(rel)?;
         let tmp = temporary_name(&target);
         let file =
             std::fs::File::create(&tmp).with_context(|| format!("writing {}", target.display()))?;
@@ -224,19 +226,13 @@ impl ResultSet {
             .file
             .take()
             .context("land: the file was not written")?;
-        let landed = file
-            .sync_data()
-            .and_then(|()| std::fs::rename(&streamed.tmp, &streamed.target));
-        if let Err(e) = landed {
-            let _ = std::fs::remove_file(&streamed.tmp);
-            return Err(e).with_context(|| format!("writing {}", streamed.target.display()));
-        }
+        rename_into_place(file, &streamed.tmp, &streamed.target)?;
         use sha2::Digest as _;
         let digest = std::mem::take(&mut streamed.hasher).finalize();
         self.add_entry(FileEntry {
             path: std::mem::take(&mut streamed.rel),
             bytes: streamed.bytes,
-            sha256: digest.iter().map(|b| format!("{b:02x}")).collect(),
+            sha256: squeal_loop::hex(&digest),
         });
         Ok(())
     }
@@ -461,15 +457,25 @@ fn temporary_name(target: &Path) -> PathBuf {
 /// error the temporary file is removed and `target` is untouched.
 fn write_atomically(target: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = temporary_name(target);
-    let written = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_data()?;
-        drop(f);
-        std::fs::rename(&tmp, target)
-    })();
-    if let Err(e) = written {
-        let _ = std::fs::remove_file(&tmp);
+    let written = std::fs::File::create(&tmp).and_then(|mut f| f.write_all(bytes).map(|()| f));
+    match written {
+        Ok(f) => rename_into_place(f, &tmp, target),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(e).with_context(|| format!("writing {}", target.display()))
+        }
+    }
+}
+
+/// Syncs the written temporary file `tmp` and renames it to `target`. On any error the
+/// temporary file is removed and `target` is untouched.
+fn rename_into_place(file: std::fs::File, tmp: &Path, target: &Path) -> Result<()> {
+    let landed = file.sync_data().and_then(|()| {
+        drop(file);
+        std::fs::rename(tmp, target)
+    });
+    if let Err(e) = landed {
+        let _ = std::fs::remove_file(tmp);
         return Err(e).with_context(|| format!("writing {}", target.display()));
     }
     Ok(())
