@@ -66,11 +66,17 @@ impl Recorder {
 
     /// The initial window's modal velocities once all its steps are recorded (None before).
     pub fn initial_window(&self, h: f64) -> Option<ModalWindow> {
-        (self.initial_rows.len() == self.initial_steps * self.modes).then(|| ModalWindow {
-            start_time_s: 0.0,
+        (self.initial_rows.len() == self.initial_steps * self.modes)
+            .then(|| self.window(0.0, h, &self.initial_rows))
+    }
+
+    /// The modal velocities of step-major `rows` as a window from `start_time_s`.
+    fn window(&self, start_time_s: f64, h: f64, rows: &[f64]) -> ModalWindow {
+        ModalWindow {
+            start_time_s,
             time_step_s: h,
-            velocity: by_mode(&self.initial_rows, self.modes),
-        })
+            velocity: by_mode(rows, self.modes),
+        }
     }
 
     /// The simulation of `case` recorded from `stepper`, with the rail model's report.
@@ -81,20 +87,17 @@ impl Recorder {
         rail: Option<RailFitReport>,
     ) -> Simulation {
         let h = stepper.h;
-        let window = |start_time_s, rows: &[f64]| ModalWindow {
-            start_time_s,
-            time_step_s: h,
-            velocity: by_mode(rows, self.modes),
-        };
+        let modal_window = self.window(self.modal_start_s, h, &self.modal_rows);
+        let initial_modal_window = self.window(0.0, h, &self.initial_rows);
         Simulation {
             time_step_s: h,
             record_every: self.record_every,
             contacts: stepper.steady_contacts(case),
             samples: self.samples,
             modes: case.wheel_model().modes().to_vec(),
-            modal_window: window(self.modal_start_s, &self.modal_rows),
+            modal_window,
             initial_window_s: self.initial_steps as f64 * h,
-            initial_modal_window: window(0.0, &self.initial_rows),
+            initial_modal_window,
             solver: stepper.stats,
             rail,
         }
