@@ -6,25 +6,14 @@
 #[allow(dead_code)]
 mod common;
 
-use common::files;
+use common::{files, squeal, temp};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 const SQUEAL: &str = env!("CARGO_BIN_EXE_squeal");
-
-fn squeal(args: &[&str]) -> Output {
-    Command::new(SQUEAL).args(args).output().unwrap()
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("squeal-result-files-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn fixture(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -1,21 +1,13 @@
 //! `squeal sensitivity` end to end (small N so that it is fast): the result set and its
 //! files, the same indices whatever the thread count, and flags checked.
 
+#[allow(dead_code)]
+mod common;
+
+use common::{scratch as temp, squeal};
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-const SQUEAL: &str = env!("CARGO_BIN_EXE_squeal");
-
-fn squeal(args: &[&str]) -> Output {
-    Command::new(SQUEAL).args(args).output().unwrap()
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("squeal-sensitivity-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use std::process::Output;
 
 fn ok(out: &Output) {
     assert!(
@@ -88,10 +80,7 @@ fn sensitivity_flags_and_scenarios_are_checked() {
     let out = squeal(&["sensitivity", "--out", d, "--bootstrap", "5"]);
     assert!(String::from_utf8_lossy(&out.stderr).contains("--bootstrap: 5 is outside"));
     // A scenario without distributions has nothing to analyse.
-    let fixed = std::env::temp_dir().join(format!(
-        "squeal-sensitivity-{}-fixed.json",
-        std::process::id()
-    ));
+    let fixed = temp("fixed.json");
     let text = include_str!("../../../fixtures/curve18m/inner.json");
     let mut v: Value = serde_json::from_str(text).unwrap();
     // Every distribution at its lower limit.

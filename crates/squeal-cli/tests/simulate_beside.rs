@@ -5,11 +5,12 @@
 #[allow(dead_code)]
 mod common;
 
+use common::scratch as temp;
 use serde_json::Value;
 use squeal_cli::result_set::ResultSet;
 use squeal_cli::scenario_source;
 use squeal_cli::simulate::{self, Options};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// 50 ms: the initial window (20 ms) is handed out in the second of five chunks.
 fn short() -> Options {
@@ -17,12 +18,6 @@ fn short() -> Options {
         duration_s: 0.05,
         ..Options::default()
     }
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("squeal-beside-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
 }
 
 /// Every file under `dir` but the manifest (which records the command line), as (relative

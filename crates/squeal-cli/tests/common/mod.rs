@@ -13,11 +13,22 @@ pub fn squeal(args: &[&str]) -> Output {
         .unwrap()
 }
 
-/// An empty scratch directory for test `name`.
+/// An empty scratch directory for test `name` of this test binary, under Cargo's
+/// `target/tmp` (not the system's temp directory, where every run used to leave its own
+/// folders): one per test, emptied when the test starts and kept after it for inspection.
 pub fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("squeal-cli-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
+    let d = scratch(name);
     std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// [`temp`]'s path, removed but not created (for a result folder the program must create).
+pub fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!(
+        "squeal-cli-test-{}-{name}",
+        env!("CARGO_CRATE_NAME")
+    ));
+    let _ = std::fs::remove_dir_all(&d);
     d
 }
 
