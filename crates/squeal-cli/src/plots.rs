@@ -25,26 +25,65 @@ fn figure(
     rel: &str,
     draw: impl FnOnce(&Path) -> figures::Result<Vec<PathBuf>>,
 ) -> Result<Vec<String>> {
-    let extensions = FORMATS.map(Format::extension);
-    let staged = set.stage(rel, &extensions)?;
-    let mut provenance = set.provenance().clone();
-    // A shard's figures (`simulate --shard`) are the whole run's, which `merge` copies: they
-    // carry the run's provenance, without the manifest's `shard` object.
-    if let Some(p) = provenance.as_object_mut() {
-        p.remove("shard");
+    let drawn = Staged::new(set, rel)?.draw(draw)?;
+    write_drawn(set, drawn)
+}
+
+/// A figure's staging name in a result set, journalled, and the provenance its files get:
+/// what drawing it needs of the set, so that it can be drawn on another thread while the
+/// set is busy ([`figure`] is the three steps in a row).
+pub struct Staged {
+    rel: String,
+    base: PathBuf,
+    provenance: String,
+}
+
+/// A figure drawn and marked with its provenance: its files (name in the set, bytes), for
+/// [`write_drawn`].
+pub struct Drawn(Vec<(String, Vec<u8>)>);
+
+impl Staged {
+    /// Stages `rel` (both [`FORMATS`]) in `set`.
+    fn new(set: &mut ResultSet, rel: &str) -> Result<Self> {
+        let extensions = FORMATS.map(Format::extension);
+        let base = set.stage(rel, &extensions)?;
+        let mut provenance = set.provenance().clone();
+        // A shard's figures (`simulate --shard`) are the whole run's, which `merge` copies:
+        // they carry the run's provenance, without the manifest's `shard` object.
+        if let Some(p) = provenance.as_object_mut() {
+            p.remove("shard");
+        }
+        provenance["schema"] = serde_json::json!("squeal-figure/1");
+        provenance["figure"] = serde_json::json!(rel);
+        Ok(Self {
+            rel: rel.to_owned(),
+            base,
+            provenance: provenance.to_string(),
+        })
     }
-    provenance["schema"] = serde_json::json!("squeal-figure/1");
-    provenance["figure"] = serde_json::json!(rel);
-    let provenance = provenance.to_string();
+
+    /// Draws the figure to the staging name and reads its files back, marked.
+    fn draw(self, draw: impl FnOnce(&Path) -> figures::Result<Vec<PathBuf>>) -> Result<Drawn> {
+        let mut files = Vec::new();
+        for path in draw(&self.base)? {
+            let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+            let bytes =
+                std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+            std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+            let name = format!("{}.{ext}", self.rel);
+            let marked = figure_provenance::with_provenance(ext, &bytes, &self.provenance)
+                .with_context(|| name.clone())?;
+            files.push((name, marked));
+        }
+        Ok(Drawn(files))
+    }
+}
+
+/// Writes the files of a drawn figure through `set`; their names.
+pub fn write_drawn(set: &mut ResultSet, drawn: Drawn) -> Result<Vec<String>> {
     let mut names = Vec::new();
-    for path in draw(&staged)? {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-        let bytes = std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
-        std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
-        let name = format!("{rel}.{ext}");
-        let marked = figure_provenance::with_provenance(ext, &bytes, &provenance)
-            .with_context(|| name.clone())?;
-        set.write(&name, &marked)?;
+    for (name, bytes) in drawn.0 {
+        set.write(&name, &bytes)?;
         names.push(name);
     }
     Ok(names)
@@ -381,6 +420,91 @@ pub fn wheel_fe(
 /// the spectrograms of the axial and radial wheel velocity at point 0 (the paper's Fig. 2).
 /// The files go into the folder `label` of the set.
 pub fn simulation(set: &mut ResultSet, label: &str, sim: &Simulation) -> Result<Vec<String>> {
+    let drawn = SimulationFigures::stage(set, label)?.draw(sim)?;
+    let mut written = Vec::new();
+    for figure in drawn {
+        written.extend(write_drawn(set, figure)?);
+    }
+    Ok(written)
+}
+
+/// The figures of a simulated case ([`simulation`]) staged, to be drawn without the set (on
+/// other threads, while the set lands other files).
+pub struct SimulationFigures {
+    label: String,
+    history: Staged,
+    /// Axial and radial; staged whether or not the run makes two spectrogram frames (a
+    /// staging name without files costs a journal line).
+    spectrograms: [(&'static str, Staged); 2],
+}
+
+impl SimulationFigures {
+    /// Stages the figures of case folder `label` in `set`.
+    pub fn stage(set: &mut ResultSet, label: &str) -> Result<Self> {
+        let history = Staged::new(set, &format!("{label}/time-history"))?;
+        let mut spectrogram =
+            |component| Staged::new(set, &format!("{label}/spectrogram-{component}"));
+        let spectrograms = [
+            ("axial", spectrogram("axial")?),
+            ("radial", spectrogram("radial")?),
+        ];
+        Ok(Self {
+            label: label.to_owned(),
+            history,
+            spectrograms,
+        })
+    }
+
+    /// Draws the figures of `sim`, the time history beside the spectrograms (their
+    /// spectrogram, then the two maps side by side), in the order [`simulation`] writes them.
+    pub fn draw(self, sim: &Simulation) -> Result<Vec<Drawn>> {
+        let Self {
+            label,
+            history,
+            spectrograms,
+        } = self;
+        let label = label.as_str();
+        let (history, maps) = rayon::join(
+            || history.draw(|base| time_history(base, label, sim)),
+            || -> Result<Vec<Drawn>> {
+                let sg = sim.spectrogram(&SpectrogramParams::default());
+                if sg.time_s.len() < 2 {
+                    return Ok(Vec::new());
+                }
+                let [axial, radial] = spectrograms;
+                let map = |(component, staged): (&str, Staged)| {
+                    let levels = if component == "axial" {
+                        &sg.axial_db
+                    } else {
+                        &sg.radial_db
+                    };
+                    let flat: Vec<f64> = levels.iter().flatten().copied().collect();
+                    staged.draw(|base| {
+                        figures::wheel_spectrogram(
+                            base,
+                            &FORMATS,
+                            &WheelSpectrogram {
+                                label,
+                                component,
+                                time_s: &sg.time_s,
+                                frequency_hz: &sg.frequency_hz,
+                                level_db: &flat,
+                            },
+                        )
+                    })
+                };
+                let (axial, radial) = rayon::join(|| map(axial), || map(radial));
+                Ok(vec![axial?, radial?])
+            },
+        );
+        let mut drawn = vec![history?];
+        drawn.extend(maps?);
+        Ok(drawn)
+    }
+}
+
+/// The time-history figure of `sim` at the staging `base`.
+fn time_history(base: &Path, label: &str, sim: &Simulation) -> figures::Result<Vec<PathBuf>> {
     let t: Vec<f64> = sim.samples.iter().map(|s| s.time_s).collect();
     let per_contact = |f: &dyn Fn(&squeal_time::ContactSample) -> f64| -> Vec<Vec<f64>> {
         (0..sim.contacts.len())
@@ -401,41 +525,15 @@ pub fn simulation(set: &mut ResultSet, label: &str, sim: &Simulation) -> Result<
             lateral_velocity_m_s: &velocity[k],
         })
         .collect();
-    let mut written = figure(set, &format!("{label}/time-history"), |base| {
-        figures::case_time_history(
-            base,
-            &FORMATS,
-            &CaseHistory {
-                label,
-                time_s: &t,
-                contacts: &contacts,
-            },
-        )
-    })?;
-    let sg = sim.spectrogram(&SpectrogramParams::default());
-    if sg.time_s.len() >= 2 {
-        for (component, levels) in [("axial", &sg.axial_db), ("radial", &sg.radial_db)] {
-            let flat: Vec<f64> = levels.iter().flatten().copied().collect();
-            written.extend(figure(
-                set,
-                &format!("{label}/spectrogram-{component}"),
-                |base| {
-                    figures::wheel_spectrogram(
-                        base,
-                        &FORMATS,
-                        &WheelSpectrogram {
-                            label,
-                            component,
-                            time_s: &sg.time_s,
-                            frequency_hz: &sg.frequency_hz,
-                            level_db: &flat,
-                        },
-                    )
-                },
-            )?);
-        }
-    }
-    Ok(written)
+    figures::case_time_history(
+        base,
+        &FORMATS,
+        &CaseHistory {
+            label,
+            time_s: &t,
+            contacts: &contacts,
+        },
+    )
 }
 
 /// The Sobol indices of squeal occurrence as two maps, one cell per input (across, numbered

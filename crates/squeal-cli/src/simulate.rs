@@ -322,32 +322,32 @@ pub fn write_case(
     });
     let history = history?;
     set.write_csv(&format!("{label}/time_history.csv"), &history)?;
-    write_after_history(set, run, analysis?, figures)
-}
-
-/// The files of a case after `time_history.csv`: the `analysis` files, `summary.json` and
-/// with `figures` the figures.
-fn write_after_history(
-    set: &mut ResultSet,
-    run: &CaseRun,
-    analysis: Vec<(&'static str, String)>,
-    figures: bool,
-) -> Result<()> {
-    let label = &run.label;
-    for (name, text) in analysis {
-        set.write_csv(&format!("{label}/{name}"), &text)?;
-    }
-    set.write_json(&format!("{label}/summary.json"), &run.summary)?;
+    write_after_history(set, run, analysis?)?;
     if figures {
         plots::simulation(set, label, &run.simulation)?;
     }
     Ok(())
 }
 
+/// The files of a case after `time_history.csv` but for the figures: the `analysis` files
+/// and `summary.json`.
+fn write_after_history(
+    set: &mut ResultSet,
+    run: &CaseRun,
+    analysis: Vec<(&'static str, String)>,
+) -> Result<()> {
+    let label = &run.label;
+    for (name, text) in analysis {
+        set.write_csv(&format!("{label}/{name}"), &text)?;
+    }
+    set.write_json(&format!("{label}/summary.json"), &run.summary)
+}
+
 /// What is recorded during a case's stepping, for the work beside it.
 enum Recorded {
     Samples(Vec<Sample>),
-    InitialWindow(ModalWindow),
+    /// Shared with the recorder, which takes it back into the simulation.
+    InitialWindow(std::sync::Arc<ModalWindow>),
 }
 
 /// What the work beside the stepping made: the frequency-domain analysis (the crossings),
@@ -395,7 +395,7 @@ pub fn simulate_and_write_case(
             &mut |chunk: RecordedChunk| {
                 // A send fails only when the thread beside has stopped on an error.
                 if let Some(w) = chunk.initial_window {
-                    let _ = tx.send(Recorded::InitialWindow(w.clone()));
+                    let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
                 }
                 let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
             },
@@ -411,17 +411,38 @@ pub fn simulate_and_write_case(
     let linear_tones = beside
         .linear_tones
         .context("the initial window was not handed out by the simulation")?;
-    set.land(beside.history)?;
     let params = &setup.report_params;
-    let (report, spectra) = rayon::join(
-        || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
-        || spectra_files(&simulation, params),
-    );
+    let staged = figures
+        .then(|| plots::SimulationFigures::stage(set, &label))
+        .transpose()?;
+    // After the last step, all at once: the time history's landing (its sync, some 50 ms of
+    // disk for 30 MB) on a thread of its own, and on the rayon pool the report (the sound's
+    // modal spectra), the spectra and the figures.
+    let (landed, (report, (spectra, pictures))) = std::thread::scope(|s| {
+        let landed = s.spawn(|| set.land(beside.history));
+        let rest = rayon::join(
+            || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
+            || {
+                rayon::join(
+                    || spectra_files(&simulation, params),
+                    || staged.map(|f| f.draw(&simulation)).transpose(),
+                )
+            },
+        );
+        let landed = landed
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (landed, rest)
+    });
+    landed?;
     let (report, sound) = report?;
     let mut analysis = spectra?;
     analysis.push(sound_file(params, &sound)?);
     let run = case_run(source, setup, case, &drawn, simulation, report, sound);
-    write_after_history(set, &run, analysis, figures)?;
+    write_after_history(set, &run, analysis)?;
+    for figure in pictures?.into_iter().flatten() {
+        plots::write_drawn(set, figure)?;
+    }
     Ok(run.summary)
 }
 

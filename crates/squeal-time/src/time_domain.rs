@@ -28,6 +28,7 @@ use crate::simulation::{ModalWindow, Sample, Simulation};
 use crate::stepper::{Recorder, Stepper};
 use squeal_loop::scenario::Scenario;
 use squeal_loop::{CaseModel, Study};
+use std::sync::Arc;
 use track_mobility::{RailFit, RailFitParams};
 
 /// Tuning knobs of a simulation.
@@ -275,13 +276,13 @@ impl TimeDomain {
             stepper.step(t)?;
             recorder.record(n, t, &stepper);
             if n % 1024 == 0 {
-                handed.hand_out(&recorder, h, observe);
+                handed.hand_out(&recorder, observe);
                 if !progress(n, steps) {
                     return Err(TimeError::Stopped { time_s: t });
                 }
             }
         }
-        handed.hand_out(&recorder, h, observe);
+        handed.hand_out(&recorder, observe);
         if !progress(steps, steps) {
             return Err(TimeError::Stopped {
                 time_s: steps as f64 * h,
@@ -302,8 +303,10 @@ pub struct RecordedChunk<'a> {
     /// The samples recorded since the last chunk, in time order.
     pub samples: &'a [Sample],
     /// The initial window's modal velocities, in the first chunk after its last step (once;
-    /// None in every other chunk).
-    pub initial_window: Option<&'a ModalWindow>,
+    /// None in every other chunk). Shared: an observer that keeps it (to fit the linear
+    /// phase beside the stepping) clones the `Arc`, not the 7.6 MB of a 473-mode window;
+    /// the simulation takes it back without a copy once the observer has let it go.
+    pub initial_window: Option<&'a Arc<ModalWindow>>,
 }
 
 /// How much of the record the observer has been handed.
@@ -315,18 +318,18 @@ struct HandedOut {
 
 impl HandedOut {
     /// Hands `observe` what `recorder` holds beyond what it was handed before.
-    fn hand_out(&mut self, recorder: &Recorder, h: f64, observe: &mut dyn FnMut(RecordedChunk)) {
+    fn hand_out(&mut self, recorder: &Recorder, observe: &mut dyn FnMut(RecordedChunk)) {
         let window = if self.initial_window {
             None
         } else {
-            recorder.initial_window(h)
+            recorder.initial_window()
         };
         self.initial_window |= window.is_some();
         let samples = &recorder.samples()[self.samples..];
         self.samples += samples.len();
         observe(RecordedChunk {
             samples,
-            initial_window: window.as_ref(),
+            initial_window: window,
         });
     }
 }
@@ -361,7 +364,7 @@ mod tests {
         assert_eq!(windows.len(), 1);
         let (handed_with, window) = &windows[0];
         assert_eq!(*handed_with, 2049, "with the chunk of steps 1025 … 2048");
-        assert_eq!(*window, sim.initial_modal_window);
+        assert_eq!(**window, sim.initial_modal_window);
         let names: Vec<&str> = sim.contacts.iter().map(|c| c.name.as_str()).collect();
         let mut whole = Vec::new();
         sim.write_time_history_csv(&mut whole).unwrap();

@@ -163,6 +163,9 @@ pub struct RailFit {
 
 type Mat6C = [[C; 6]; 6];
 
+/// A group's fit with the series it was fitted to and their weights (for the error report).
+type FittedGroup = (FitGroup, Vec<Vec<C>>, Vec<Vec<f64>>);
+
 /// A fitted model whose Re Y dips below −1e-6 of the track's largest Re Y is rejected: a
 /// non-passive rail could feed energy into the loop and create or mask an instability.
 pub const PASSIVITY_TOLERANCE: f64 = 1e-6;
@@ -284,43 +287,56 @@ impl RailFit {
             }
         }
         let s: Vec<C> = freqs.iter().map(|f| C::new(0.0, 2.0 * PI * f)).collect();
+        // The groups are fitted independently: in parallel (the start-up of a time-domain
+        // run waits for the fit), collected in order; the errors are summed in group order
+        // after, so the report is the same on any number of threads.
+        let fitted: Vec<FittedGroup> = group_dofs
+            .into_par_iter()
+            .map(|dofs| {
+                let b = dofs.len();
+                let entries: Vec<(usize, usize)> =
+                    (0..b).flat_map(|i| (i..b).map(move |j| (i, j))).collect();
+                let series: Vec<Vec<C>> = entries
+                    .iter()
+                    .map(|&(i, j)| data.iter().map(|m| m[dofs[i]][dofs[j]]).collect())
+                    .collect();
+                let weights: Vec<Vec<f64>> = entries
+                    .iter()
+                    .map(|&(i, j)| {
+                        data.iter()
+                            .map(|m| {
+                                let g = (m[dofs[i]][dofs[i]].norm() * m[dofs[j]][dofs[j]].norm())
+                                    .sqrt();
+                                if g > 0.0 { 1.0 / g } else { 0.0 }
+                            })
+                            .collect()
+                    })
+                    .collect();
+                let mut f = fit(&s, &series, &weights, params.pole_pairs, params.iterations)?;
+                enforce_passivity(&mut f, &s, &weights, &entries, b, &passivity_grid(lo, hi))?;
+                Ok((
+                    FitGroup {
+                        dofs,
+                        entries,
+                        fit: f,
+                    },
+                    series,
+                    weights,
+                ))
+            })
+            .collect::<Result<_>>()?;
         let mut groups = Vec::new();
         let (mut max_err, mut sum_sq, mut count) = (0.0f64, 0.0f64, 0usize);
-        for dofs in group_dofs {
-            let b = dofs.len();
-            let entries: Vec<(usize, usize)> =
-                (0..b).flat_map(|i| (i..b).map(move |j| (i, j))).collect();
-            let series: Vec<Vec<C>> = entries
-                .iter()
-                .map(|&(i, j)| data.iter().map(|m| m[dofs[i]][dofs[j]]).collect())
-                .collect();
-            let weights: Vec<Vec<f64>> = entries
-                .iter()
-                .map(|&(i, j)| {
-                    data.iter()
-                        .map(|m| {
-                            let g =
-                                (m[dofs[i]][dofs[i]].norm() * m[dofs[j]][dofs[j]].norm()).sqrt();
-                            if g > 0.0 { 1.0 / g } else { 0.0 }
-                        })
-                        .collect()
-                })
-                .collect();
-            let mut f = fit(&s, &series, &weights, params.pole_pairs, params.iterations)?;
-            enforce_passivity(&mut f, &s, &weights, &entries, b, &passivity_grid(lo, hi))?;
+        for (group, series, weights) in fitted {
             for (e, ser) in series.iter().enumerate() {
                 for (k, d) in ser.iter().enumerate() {
-                    let err = weights[e][k] * (f.eval(e, s[k]) - d).norm();
+                    let err = weights[e][k] * (group.fit.eval(e, s[k]) - d).norm();
                     max_err = max_err.max(err);
                     sum_sq += err * err;
                     count += 1;
                 }
             }
-            groups.push(FitGroup {
-                dofs,
-                entries,
-                fit: f,
-            });
+            groups.push(group);
         }
         let re_max = data.iter().map(max_eigen_re).fold(0.0f64, f64::max);
         let mut model = Self {
@@ -479,6 +495,28 @@ mod tests {
         )
         .unwrap()
         .unwrap()
+    }
+
+    #[test]
+    fn the_groups_fitted_in_parallel_give_the_same_fit_on_any_number_of_threads() {
+        // The default track (more than one group of coupled DOFs) fitted in pools of 1 and
+        // 3 threads: the same report and, bit for bit, the same mobility in and out of band.
+        let fits: Vec<RailFit> = [1, 3]
+            .into_iter()
+            .map(|threads| {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                pool.install(tram_track)
+            })
+            .collect();
+        assert!(fits[0].groups.len() > 1, "{:?}", fits[0].report());
+        assert_eq!(fits[0].report(), fits[1].report());
+        for f in [10.0, 150.0, 1234.5, 4999.0, 2e4] {
+            let w = 2.0 * PI * f;
+            assert_eq!(fits[0].mobility(w), fits[1].mobility(w), "{f} Hz");
+        }
     }
 
     #[test]

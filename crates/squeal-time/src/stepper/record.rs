@@ -4,7 +4,9 @@ use super::{INITIAL_WINDOW_S, Stepper};
 use crate::dense::{ND, dot};
 use crate::simulation::{ModalWindow, Sample, Simulation};
 use crate::time_domain::SimulationParams;
+use rayon::prelude::*;
 use squeal_loop::CaseModel;
+use std::sync::Arc;
 use track_mobility::RailFitReport;
 
 /// What a simulation keeps of its steps: samples every `record_every` steps, the modal
@@ -20,6 +22,10 @@ pub(crate) struct Recorder {
     /// mode by mode at the end ([`by_mode`]).
     modal_rows: Vec<f64>,
     initial_rows: Vec<f64>,
+    /// The initial window turned mode by mode once its last step is recorded: handed to an
+    /// observer (shared, not copied) and put into the simulation without turning it again.
+    initial_window: Option<Arc<ModalWindow>>,
+    h: f64,
     modal_start_s: f64,
 }
 
@@ -39,6 +45,8 @@ impl Recorder {
             modes,
             modal_rows: Vec::with_capacity((steps - window_start + 1) * modes),
             initial_rows: Vec::with_capacity(initial_steps * modes),
+            initial_window: None,
+            h,
             modal_start_s: window_start as f64 * h,
         }
     }
@@ -53,6 +61,11 @@ impl Recorder {
         }
         if n < self.initial_steps {
             self.initial_rows.extend(s.modes.iter().map(|m| m.x[1]));
+            if n + 1 == self.initial_steps {
+                let window = self.window(0.0, &self.initial_rows);
+                self.initial_window = Some(Arc::new(window));
+                self.initial_rows = Vec::new();
+            }
         }
         if n.is_multiple_of(self.record_every) {
             self.samples.push(sample(t, s));
@@ -65,16 +78,15 @@ impl Recorder {
     }
 
     /// The initial window's modal velocities once all its steps are recorded (None before).
-    pub fn initial_window(&self, h: f64) -> Option<ModalWindow> {
-        (self.initial_rows.len() == self.initial_steps * self.modes)
-            .then(|| self.window(0.0, h, &self.initial_rows))
+    pub fn initial_window(&self) -> Option<&Arc<ModalWindow>> {
+        self.initial_window.as_ref()
     }
 
     /// The modal velocities of step-major `rows` as a window from `start_time_s`.
-    fn window(&self, start_time_s: f64, h: f64, rows: &[f64]) -> ModalWindow {
+    fn window(&self, start_time_s: f64, rows: &[f64]) -> ModalWindow {
         ModalWindow {
             start_time_s,
-            time_step_s: h,
+            time_step_s: self.h,
             velocity: by_mode(rows, self.modes),
         }
     }
@@ -87,8 +99,13 @@ impl Recorder {
         rail: Option<RailFitReport>,
     ) -> Simulation {
         let h = stepper.h;
-        let modal_window = self.window(self.modal_start_s, h, &self.modal_rows);
-        let initial_modal_window = self.window(0.0, h, &self.initial_rows);
+        let modal_window = self.window(self.modal_start_s, &self.modal_rows);
+        // Recorded whole by the last step (its steps are at most the run's): the observer's
+        // copy, if it has let it go, else a copy of it.
+        let initial_modal_window = match self.initial_window {
+            Some(w) => Arc::unwrap_or_clone(w),
+            None => self.window(0.0, &self.initial_rows),
+        };
         Simulation {
             time_step_s: h,
             record_every: self.record_every,
@@ -105,15 +122,24 @@ impl Recorder {
 }
 
 /// Step-major rows of `modes` values each, mode by mode: `out[m][k] = rows[k · modes + m]`;
-/// in blocks of 64 rows, so that each block's cache lines are read for every mode from cache.
+/// in blocks of 64 rows, so that each block's cache lines are read for every mode from cache,
+/// and the modes in one contiguous group per thread, each thread reading its part of every
+/// row (a copy: the same values on any number of threads). Each mode's vector is allocated
+/// at its length (`vec![Vec::with_capacity(n); m]` would clone an empty vector, without the
+/// capacity, and grow every one of them by reallocation).
 fn by_mode(rows: &[f64], modes: usize) -> Vec<Vec<f64>> {
     let steps = rows.len() / modes.max(1);
-    let mut out = vec![Vec::with_capacity(steps); modes];
-    for block in rows.chunks(64 * modes.max(1)) {
-        for (m, v) in out.iter_mut().enumerate() {
-            v.extend(block[m..].iter().step_by(modes));
-        }
-    }
+    let mut out: Vec<Vec<f64>> = (0..modes).map(|_| Vec::with_capacity(steps)).collect();
+    let group = modes.div_ceil(rayon::current_num_threads()).max(1);
+    out.par_chunks_mut(group)
+        .enumerate()
+        .for_each(|(g, vectors)| {
+            for block in rows.chunks(64 * modes) {
+                for (i, v) in vectors.iter_mut().enumerate() {
+                    v.extend(block[g * group + i..].iter().step_by(modes));
+                }
+            }
+        });
     out
 }
 
@@ -153,18 +179,26 @@ mod tests {
 
     #[test]
     fn by_mode_turns_step_major_rows_mode_by_mode() {
-        // 3 modes over 150 steps (more than two blocks of 64, the last one partial):
-        // value 1000 k + m at step k, mode m; and no modes at all.
-        let (modes, steps) = (3, 150);
+        // 7 modes over 150 steps (more than two blocks of 64, the last one partial), in
+        // pools of 1 and 3 threads (one group of 7 modes; groups of 3, 3 and 1): value
+        // 1000 k + m at step k, mode m; and no modes at all.
+        let (modes, steps) = (7, 150);
         let rows: Vec<f64> = (0..steps)
             .flat_map(|k| (0..modes).map(move |m| (1000 * k + m) as f64))
             .collect();
-        let out = by_mode(&rows, modes);
-        assert_eq!(out.len(), modes);
-        for (m, v) in out.iter().enumerate() {
-            let want: Vec<f64> = (0..steps).map(|k| (1000 * k + m) as f64).collect();
-            assert_eq!(*v, want, "mode {m}");
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let out = pool.install(|| by_mode(&rows, modes));
+            assert_eq!(out.len(), modes);
+            for (m, v) in out.iter().enumerate() {
+                let want: Vec<f64> = (0..steps).map(|k| (1000 * k + m) as f64).collect();
+                assert_eq!(*v, want, "mode {m}, {threads} threads");
+                assert_eq!(v.capacity(), steps, "allocated once");
+            }
+            assert!(pool.install(|| by_mode(&[], 0)).is_empty());
         }
-        assert!(by_mode(&[], 0).is_empty());
     }
 }
