@@ -363,7 +363,7 @@ struct Beside {
 /// analysis of its crossings; the linear phase's matrix pencils once the initial window is
 /// recorded; `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the
 /// rows are recorded), so that after the last step only the sound, the spectra and the
-/// figures remain, on all threads. An error or a stop leaves the time history's temporary
+/// figures remain, on all threads, beside the time history's landing. An error or a stop leaves the time history's temporary
 /// file removed. Returns the case's summary.
 pub fn simulate_and_write_case(
     set: &mut ResultSet,
