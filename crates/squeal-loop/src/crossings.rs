@@ -104,6 +104,15 @@ struct Sample {
 }
 
 /// The frequency scan over [f_min, f_max] Hz for an open loop `g(ω) -> Option<(G, n)>`.
+///
+/// Every eigensolve goes through a [`Batch`] of up to [`LANES`] matrices solved in SIMD lanes:
+/// the coarse grid in chunks; the refinement as a work list of intervals, whose midpoints
+/// are gathered from all pending intervals of the case (each interval's refinement depends on
+/// its own two samples only, so the order does not change which frequencies are sampled);
+/// the regula falsi of all the case's crossings in lock-step, one trial point of each open
+/// bracket per round (each bracket's sequence depends on its own samples only). A lane's
+/// eigenvalues depend on its own matrix only ([`eigenvalues_lanes`]), so the scan's result
+/// does not depend on which matrices share a batch.
 pub fn scan<F>(
     mut g: F,
     f_min_hz: f64,
@@ -115,92 +124,160 @@ where
     F: FnMut(f64) -> Option<(SmallMat, usize)>,
 {
     let mut out = ScanOutcome::default();
-    // The coarse grid is known in advance: its matrices are solved [`LANES`] at a time.
     let grid = initial_grid(f_min_hz, f_max_hz, poles, params);
     let mut samples: Vec<Sample> = Vec::with_capacity(grid.len());
-    // One group for the whole grid (`solve_into` empties it): not zeroed per chunk.
-    let mut group = Group::default();
+    // One batch for the whole scan (`solve` empties it): not zeroed per chunk.
+    let mut batch = Batch::default();
     for chunk in grid.chunks(LANES) {
         for &f in chunk {
             out.evaluations += 1;
             if let Some((m, n)) = g(2.0 * PI * f) {
-                group.push(f, m, n, &mut samples);
+                batch.push(f, m, n, 0);
             }
         }
-        group.solve_into(&mut samples);
+        batch.solve(|_, s| samples.extend(s));
     }
     // Not formed (singular) or not finite.
     out.skipped = grid.len() - samples.len();
-    let mut eval = |f: f64, out: &mut ScanOutcome| -> Option<Sample> {
-        out.evaluations += 1;
-        let (m, n) = g(2.0 * PI * f)?;
-        let mut work = m;
-        let mut lam = [C::new(0.0, 0.0); MAX_N];
-        let ok = eigenvalues(&mut work, n, &mut lam);
-        finish_sample(f, &m, n, lam, ok)
-    };
-    for pair in samples.windows(2) {
-        let mut stack = vec![(pair[0], pair[1])];
-        while let Some((a, b)) = stack.pop() {
-            let m = match_eigenvalues(&a, &b);
-            if b.f - a.f > params.min_interval_hz && needs_refinement(&a, &b, &m, params) {
-                if out.evaluations >= params.max_evaluations {
-                    out.truncated = true;
-                } else if let Some(mid) = eval(0.5 * (a.f + b.f), &mut out) {
-                    stack.push((mid, b));
-                    stack.push((a, mid));
-                    continue;
-                } else {
-                    out.skipped += 1;
-                }
-            }
-            for (j, &k) in m.iter().enumerate().take(a.n) {
-                let (la, lb) = (a.lam[j], b.lam[k]);
-                if (la.im > 0.0) != (lb.im > 0.0)
-                    && la.re.max(lb.re) > 0.5
-                    && let Some(c) = bisect(&mut eval, &mut out, a.f, la, b.f, lb, params)
-                {
-                    out.crossings.push(c);
-                }
-            }
-        }
-    }
+    let mut brackets = refine(&mut g, &mut batch, samples, params, &mut out);
+    narrow(&mut g, &mut batch, &mut brackets, params, &mut out);
+    out.crossings = brackets.iter().filter_map(Bracket::crossing).collect();
     out.crossings
         .sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
     out
 }
 
-/// Up to [`LANES`] matrices of the coarse grid, of one size, waiting for their eigenvalues.
+/// The refinement of the grid's intervals (step 2): each interval is halved while
+/// [`needs_refinement`] says so (down to `min_interval_hz`, within `max_evaluations`). Returns
+/// the brackets of the sign changes of Im λ in the final intervals, by rising frequency.
+fn refine<F>(
+    g: &mut F,
+    batch: &mut Batch,
+    mut samples: Vec<Sample>,
+    params: &ScanParams,
+    out: &mut ScanOutcome,
+) -> Vec<Bracket>
+where
+    F: FnMut(f64) -> Option<(SmallMat, usize)>,
+{
+    // Intervals still to be judged, a stack of indices into `samples` (which the midpoints
+    // join), and the brackets found in the final ones with their interval's start.
+    let mut pending: Vec<(usize, usize)> = (1..samples.len()).rev().map(|k| (k - 1, k)).collect();
+    let mut brackets: Vec<(f64, Bracket)> = Vec::new();
+    // The intervals whose midpoints are in the batch, by tag.
+    let mut halved: Vec<(usize, usize, [usize; MAX_N])> = Vec::with_capacity(LANES);
+    loop {
+        while batch.len < LANES
+            && let Some((ia, ib)) = pending.pop()
+        {
+            let (a, b) = (&samples[ia], &samples[ib]);
+            let d2 = distances(a, b);
+            let m = match_by_distances(&d2, a.n, b.n);
+            if b.f - a.f > params.min_interval_hz && needs_refinement(a, b, &m, &d2, params) {
+                if out.evaluations >= params.max_evaluations {
+                    out.truncated = true;
+                } else {
+                    out.evaluations += 1;
+                    let f = 0.5 * (a.f + b.f);
+                    if let Some((g, n)) = g(2.0 * PI * f) {
+                        batch.push(f, g, n, halved.len());
+                        halved.push((ia, ib, m));
+                        continue;
+                    }
+                    out.skipped += 1;
+                }
+            }
+            sign_changes(a, b, &m, &mut brackets);
+        }
+        if batch.len == 0 {
+            break;
+        }
+        batch.solve(|tag, mid| {
+            let (ia, ib, m) = halved[tag];
+            match mid {
+                Some(mid) => {
+                    let im = samples.len();
+                    samples.push(mid);
+                    pending.push((im, ib));
+                    pending.push((ia, im));
+                }
+                None => {
+                    out.skipped += 1;
+                    sign_changes(&samples[ia], &samples[ib], &m, &mut brackets);
+                }
+            }
+        });
+        halved.clear();
+    }
+    // Stable: the brackets of one interval stay in locus order.
+    brackets.sort_by(|x, y| x.0.total_cmp(&y.0));
+    brackets.into_iter().map(|(_, b)| b).collect()
+}
+
+/// Appends the brackets of the interval [a, b] (matching `m`): every sign change of Im λ
+/// with Re λ possibly above one (above ½ at an end), tagged with the interval's start.
+fn sign_changes(a: &Sample, b: &Sample, m: &[usize; MAX_N], brackets: &mut Vec<(f64, Bracket)>) {
+    for (j, &k) in m.iter().enumerate().take(a.n) {
+        let (la, lb) = (a.lam[j], b.lam[k]);
+        if (la.im > 0.0) != (lb.im > 0.0) && la.re.max(lb.re) > 0.5 {
+            brackets.push((a.f, Bracket::new(a.f, la, b.f, lb)));
+        }
+    }
+}
+
+/// Matrices a batch solves in lanes rather than one at a time: eight lanes cost about as
+/// much as three or four single solves (criterion, docs/performance.md), the step being
+/// latency-bound whatever the number of lanes in use.
+const LANES_WORTH: usize = 4;
+
+/// Up to [`LANES`] matrices G(2πf) waiting for their eigenvalues, each with its caller's tag.
 #[derive(Default)]
-struct Group {
+struct Batch {
     f: [f64; LANES],
     m: [SmallMat; LANES],
-    n: usize,
+    n: [usize; LANES],
+    tag: [usize; LANES],
     len: usize,
 }
 
-impl Group {
-    /// Adds G = `m` (n×n) at f; a matrix of another size first flushes the group (not seen:
-    /// a case's loop has one size).
-    fn push(&mut self, f: f64, m: SmallMat, n: usize, samples: &mut Vec<Sample>) {
-        if self.len > 0 && n != self.n {
-            self.solve_into(samples);
-        }
-        (self.f[self.len], self.m[self.len], self.n) = (f, m, n);
+impl Batch {
+    /// Adds G = `m` (n×n) at f (at most [`LANES`] before [`Self::solve`]).
+    fn push(&mut self, f: f64, m: SmallMat, n: usize, tag: usize) {
+        let k = self.len;
+        (self.f[k], self.m[k], self.n[k], self.tag[k]) = (f, m, n, tag);
         self.len += 1;
     }
 
-    /// Solves the group ([`eigenvalues_lanes`]) and appends its samples with finite
-    /// eigenvalues, in order; empties it.
-    fn solve_into(&mut self, samples: &mut Vec<Sample>) {
-        if self.len == 0 {
-            return;
-        }
-        let mut lam = [[C::new(0.0, 0.0); MAX_N]; LANES];
-        let mut ok = [false; LANES];
-        eigenvalues_lanes(&self.m[..self.len], self.n, &mut lam, &mut ok);
-        for k in 0..self.len {
-            samples.extend(finish_sample(self.f[k], &self.m[k], self.n, lam[k], ok[k]));
+    /// Solves the batch and hands each matrix's sample (`None` where its eigenvalues are not
+    /// finite) with its tag to `each`, in order; empties it. Runs of one size of at least
+    /// [`LANES_WORTH`] matrices go through [`eigenvalues_lanes`], shorter ones through
+    /// [`eigenvalues`] (a case's loop has one size).
+    fn solve(&mut self, mut each: impl FnMut(usize, Option<Sample>)) {
+        let mut start = 0;
+        while start < self.len {
+            let n = self.n[start];
+            let end = start
+                + self.n[start..self.len]
+                    .iter()
+                    .take_while(|&&k| k == n)
+                    .count();
+            // Indexed from the run's start.
+            let mut lam = [[C::new(0.0, 0.0); MAX_N]; LANES];
+            let mut ok = [false; LANES];
+            let run = &self.m[start..end];
+            if run.len() >= LANES_WORTH {
+                eigenvalues_lanes(run, n, &mut lam, &mut ok);
+            } else {
+                for (k, m) in run.iter().enumerate() {
+                    let mut work = *m;
+                    ok[k] = eigenvalues(&mut work, n, &mut lam[k]);
+                }
+            }
+            for (k, m) in run.iter().enumerate() {
+                let f = self.f[start + k];
+                each(self.tag[start + k], finish_sample(f, m, n, lam[k], ok[k]));
+            }
+            start = end;
         }
         self.len = 0;
     }
@@ -280,13 +357,22 @@ fn initial_grid(f_min: f64, f_max: f64, poles: &[Pole], params: &ScanParams) -> 
 /// the rows that lost their column to the pass look again (no allocation, no sort; the
 /// n full passes over the n² pairs before cost 7 % of a rigid-rail sweep).
 fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
-    let n = a.n;
+    match_by_distances(&distances(a, b), a.n, b.n)
+}
+
+/// |a_i − b_j|² for the eigenvalues of two samples.
+fn distances(a: &Sample, b: &Sample) -> [[f64; MAX_N]; MAX_N] {
     let mut d = [[0.0f64; MAX_N]; MAX_N];
-    for i in 0..n {
-        for j in 0..n {
+    for i in 0..a.n {
+        for j in 0..a.n.max(b.n) {
             d[i][j] = (a.lam[i] - b.lam[j]).norm_sqr();
         }
     }
+    d
+}
+
+/// [`match_eigenvalues`] from the squared distances `d` of [`distances`] (n rows, nb columns).
+fn match_by_distances(d: &[[f64; MAX_N]; MAX_N], n: usize, nb: usize) -> [usize; MAX_N] {
     let mut used = [false; MAX_N];
     // The closest free column of row i, the first on ties.
     let closest = |row: &[f64; MAX_N], used: &[bool; MAX_N]| -> usize {
@@ -305,11 +391,11 @@ fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
     // The usual case between neighbouring samples: the rows' closest columns are distinct.
     // Then the greedy gives every row its own (no row can lose its column to another), so
     // the passes below are skipped.
-    if n == b.n && (0..n).all(|i| (0..i).all(|k| best[k] != best[i])) {
+    if n == nb && (0..n).all(|i| (0..i).all(|k| best[k] != best[i])) {
         return best;
     }
     let mut m = [usize::MAX; MAX_N];
-    for _ in 0..n.min(b.n) {
+    for _ in 0..n.min(nb) {
         // The free row whose closest free column is nearest, the first on ties.
         let mut pick = usize::MAX;
         for i in (0..n).filter(|&i| m[i] == usize::MAX && best[i] != usize::MAX) {
@@ -332,7 +418,16 @@ fn match_eigenvalues(a: &Sample, b: &Sample) -> [usize; MAX_N] {
     m
 }
 
-fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &ScanParams) -> bool {
+/// Whether a matched eigenvalue moves too far between `a` and `b`, or its match is
+/// ambiguous; `d2` their squared distances ([`distances`]), so that the ambiguity test
+/// compares squares (no square root per pair).
+fn needs_refinement(
+    a: &Sample,
+    b: &Sample,
+    m: &[usize; MAX_N],
+    d2: &[[f64; MAX_N]; MAX_N],
+    params: &ScanParams,
+) -> bool {
     (0..a.n).any(|i| {
         let (la, lb) = (a.lam[i], b.lam[m[i]]);
         let d = abs(lb - la);
@@ -343,76 +438,156 @@ fn needs_refinement(a: &Sample, b: &Sample, m: &[usize; MAX_N], params: &ScanPar
         if d > params.max_relative_change * (1.0 + na.min(nb)) {
             return true;
         }
-        // Ambiguous: another eigenvalue of b nearly as close.
-        (0..b.n)
-            .filter(|&j| j != m[i])
-            .any(|j| abs(b.lam[j] - la) < 2.0 * d)
+        // Ambiguous: another eigenvalue of b nearly as close (|b_j − a_i| < 2 d).
+        let near = 4.0 * d2[i][m[i]];
+        (0..b.n).filter(|&j| j != m[i]).any(|j| d2[i][j] < near)
     })
 }
 
-/// Narrows a sign change of Im λ on [fa, fb] to `frequency_tolerance_hz` by regula falsi
-/// with the Illinois modification (Dowell & Jarratt, BIT 11, 1971): the next sample is where
-/// the chord of Im λ between the bracket's ends crosses zero, and the value of an end kept
-/// twice in a row is halved, so that both ends close in (superlinearly on a smooth Im λ,
-/// where plain bisection gains one bit per evaluation). The sample is kept at least a
+/// A sign change of Im λ on [fa, fb] being narrowed to `frequency_tolerance_hz` by regula
+/// falsi with the Illinois modification (Dowell & Jarratt, BIT 11, 1971): the next sample is
+/// where the chord of Im λ between the bracket's ends crosses zero, and the value of an end
+/// kept twice in a row is halved, so that both ends close in (superlinearly on a smooth
+/// Im λ, where plain bisection gains one bit per evaluation). The sample is kept at least a
 /// quarter of the tolerance inside the bracket, so that every step shrinks it and a root
 /// next to an end is bracketed to within the tolerance in one more sample. The tracked
 /// eigenvalue at each sample is the one nearest the chord between the bracket's values at
 /// that point. The crossing is the chord's zero in the final bracket, as before (it was
 /// bisected to the same width: crossing frequencies agree to well within the tolerance).
-#[allow(clippy::too_many_arguments)]
-fn bisect<E>(
-    eval: &mut E,
-    out: &mut ScanOutcome,
-    mut fa: f64,
-    mut la: C,
-    mut fb: f64,
-    mut lb: C,
-    params: &ScanParams,
-) -> Option<Crossing>
-where
-    E: FnMut(f64, &mut ScanOutcome) -> Option<Sample>,
-{
-    let sense = if lb.im < la.im { 1 } else { -1 };
-    let tol = params.frequency_tolerance_hz;
-    // Im λ at the ends as the chord sees them (halved by the Illinois rule).
-    let (mut ya, mut yb) = (la.im, lb.im);
-    // Which end the previous step kept: −1 a, +1 b, 0 none yet.
-    let mut kept = 0i8;
-    for _ in 0..60 {
-        if fb - fa <= tol {
-            break;
-        }
-        let t = chord_zero(ya, yb);
-        let margin = 0.25 * tol / (fb - fa);
-        let t = t.clamp(margin, 1.0 - margin);
-        let fm = fa + t * (fb - fa);
-        let Some(s) = eval(fm, out) else { break };
-        let guess = la + (lb - la) * t;
-        let lm = *s.lam[..s.n]
-            .iter()
-            .min_by(|x, y| abs(**x - guess).total_cmp(&abs(**y - guess)))?;
-        if (lm.im > 0.0) == (la.im > 0.0) {
-            (fa, la, ya) = (fm, lm, lm.im);
-            if kept == 1 {
-                yb *= 0.5;
-            }
-            kept = 1;
-        } else {
-            (fb, lb, yb) = (fm, lm, lm.im);
-            if kept == -1 {
-                ya *= 0.5;
-            }
-            kept = -1;
+/// [`narrow`] takes one step of every open bracket of a case per round.
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    fa: f64,
+    la: C,
+    fb: f64,
+    lb: C,
+    /// Im λ at the ends as the chord sees them (halved by the Illinois rule).
+    ya: f64,
+    yb: f64,
+    /// Which end the previous step kept: −1 a, +1 b, 0 none yet.
+    kept: i8,
+    sense: i8,
+    /// Samples taken (at most [`MAX_NARROWING_STEPS`]).
+    steps: usize,
+    /// No more steps: narrowed, out of steps, or a sample could not be formed.
+    closed: bool,
+    /// A sample had no eigenvalues: no crossing.
+    lost: bool,
+    /// The chord's parameter of the sample in flight.
+    t: f64,
+}
+
+/// Most regula falsi samples per crossing.
+const MAX_NARROWING_STEPS: usize = 60;
+
+impl Bracket {
+    fn new(fa: f64, la: C, fb: f64, lb: C) -> Self {
+        Self {
+            fa,
+            la,
+            fb,
+            lb,
+            ya: la.im,
+            yb: lb.im,
+            kept: 0,
+            sense: if lb.im < la.im { 1 } else { -1 },
+            steps: 0,
+            closed: false,
+            lost: false,
+            t: 0.5,
         }
     }
-    let t = chord_zero(la.im, lb.im);
-    let re = la.re + t * (lb.re - la.re);
-    (re > 1.0).then_some(Crossing {
-        frequency_hz: fa + t * (fb - fa),
-        re_lambda: re,
-        sense,
-    })
+
+    /// The next sample's frequency, or `None` (and closed) when the bracket is narrow enough
+    /// or out of steps.
+    fn next_sample(&mut self, tol: f64) -> Option<f64> {
+        if self.closed || self.steps >= MAX_NARROWING_STEPS || self.fb - self.fa <= tol {
+            self.closed = true;
+            return None;
+        }
+        self.steps += 1;
+        let margin = 0.25 * tol / (self.fb - self.fa);
+        self.t = chord_zero(self.ya, self.yb).clamp(margin, 1.0 - margin);
+        Some(self.fa + self.t * (self.fb - self.fa))
+    }
+
+    /// Takes the sample at the frequency [`Self::next_sample`] gave (`None`: not formed).
+    fn take(&mut self, s: Option<Sample>) {
+        let Some(s) = s else {
+            self.closed = true;
+            return;
+        };
+        let fm = s.f;
+        let guess = self.la + (self.lb - self.la) * self.t;
+        let Some(&lm) = s.lam[..s.n]
+            .iter()
+            .min_by(|x, y| abs(**x - guess).total_cmp(&abs(**y - guess)))
+        else {
+            (self.closed, self.lost) = (true, true);
+            return;
+        };
+        if (lm.im > 0.0) == (self.la.im > 0.0) {
+            (self.fa, self.la, self.ya) = (fm, lm, lm.im);
+            if self.kept == 1 {
+                self.yb *= 0.5;
+            }
+            self.kept = 1;
+        } else {
+            (self.fb, self.lb, self.yb) = (fm, lm, lm.im);
+            if self.kept == -1 {
+                self.ya *= 0.5;
+            }
+            self.kept = -1;
+        }
+    }
+
+    /// The crossing in the final bracket, if Re λ > 1 there.
+    fn crossing(&self) -> Option<Crossing> {
+        if self.lost {
+            return None;
+        }
+        let t = chord_zero(self.la.im, self.lb.im);
+        let re = self.la.re + t * (self.lb.re - self.la.re);
+        (re > 1.0).then_some(Crossing {
+            frequency_hz: self.fa + t * (self.fb - self.fa),
+            re_lambda: re,
+            sense: self.sense,
+        })
+    }
+}
+
+/// Narrows every bracket ([`Bracket`], step 3), one sample of each open bracket per round,
+/// the round's matrices solved in a batch.
+fn narrow<F>(
+    g: &mut F,
+    batch: &mut Batch,
+    brackets: &mut [Bracket],
+    params: &ScanParams,
+    out: &mut ScanOutcome,
+) where
+    F: FnMut(f64) -> Option<(SmallMat, usize)>,
+{
+    let tol = params.frequency_tolerance_hz;
+    let mut open: Vec<usize> = (0..brackets.len()).collect();
+    while !open.is_empty() {
+        for &i in &open {
+            let Some(f) = brackets[i].next_sample(tol) else {
+                continue;
+            };
+            out.evaluations += 1;
+            match g(2.0 * PI * f) {
+                Some((m, n)) => {
+                    batch.push(f, m, n, i);
+                    if batch.len == LANES {
+                        batch.solve(|i, s| brackets[i].take(s));
+                    }
+                }
+                None => brackets[i].take(None),
+            }
+        }
+        batch.solve(|i, s| brackets[i].take(s));
+        open.retain(|&i| !brackets[i].closed);
+    }
 }
 
 /// Where the chord from (0, ya) to (1, yb) crosses zero, for ya and yb of opposite signs (or
@@ -511,6 +686,43 @@ mod tests {
                 }
                 assert_eq!(match_eigenvalues(&a, &b), expect);
             }
+        }
+    }
+
+    /// Six resonances in one 6×6 (diagonal) loop: their brackets are narrowed in lock-step,
+    /// a batch of six per round (through the lanes), and each crossing is where its
+    /// resonance alone puts it (the single-DOF value K at ω_n).
+    #[test]
+    fn crossings_narrowed_together_are_each_at_their_own_resonance() {
+        let modes = [
+            (1.3, 530.0, 1e-3),
+            (1.1, 610.0, 2e-3),
+            (2.0, 1420.0, 1e-4),
+            (1.6, 2210.0, 5e-3),
+            (1.2, 3600.0, 2e-2),
+            (1.05, 4400.0, 1e-3),
+        ];
+        let mut parts: Vec<_> = modes.iter().map(|&(k, f, z)| single_dof(k, f, z)).collect();
+        let g = |w: f64| {
+            let mut m = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
+            for (i, part) in parts.iter_mut().enumerate() {
+                m[i][i] = part(w)?.0[0][0];
+            }
+            Some((m, MAX_N))
+        };
+        let poles: Vec<Pole> = modes
+            .iter()
+            .map(|&(_, f, z)| Pole {
+                omega_rad_s: 2.0 * PI * f,
+                damping_ratio: z,
+            })
+            .collect();
+        let out = scan(g, 100.0, 5000.0, &poles, &ScanParams::default());
+        assert_eq!(out.crossings.len(), modes.len(), "{out:?}");
+        for (c, &(k, f, _)) in out.crossings.iter().zip(&modes) {
+            assert!((c.frequency_hz - f).abs() < 0.01, "{c:?}");
+            assert!((c.re_lambda - k).abs() < 1e-3, "{c:?}");
+            assert_eq!(c.sense, 1);
         }
     }
 
