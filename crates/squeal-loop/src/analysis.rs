@@ -97,12 +97,7 @@ pub fn analyse(
     params: &AnalysisParams,
 ) -> Result<CaseAnalysis> {
     let poles = seed_poles(case);
-    let g = |omega: f64| {
-        case.open_loop(omega)
-            .ok()
-            .flatten()
-            .map(|m| (m.g, 3 * m.contacts))
-    };
+    let g = |omega: f64, m: &mut _| case.open_loop_g(omega, m).ok().flatten();
     let outcome = scan(g, f_min_hz, f_max_hz, &poles, &params.scan);
     let unstable: Vec<UnstableFrequency> = outcome
         .crossings

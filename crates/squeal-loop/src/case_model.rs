@@ -4,9 +4,11 @@
 //! analysis: the frequency-domain loop here and the time domain (`squeal-time`) read
 //! everything of the case from it.
 
+use crate::eig_small::SmallMat;
 use crate::error::{LoopError, Result};
 use crate::open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
+    assemble_g,
 };
 use contact_fastsim::{
     ContactGeometry, ContactLaw, ContactMaterial, Creepage, FastsimParams, FrictionModel,
@@ -288,6 +290,13 @@ impl<'a> CaseModel<'a> {
     /// B, E and G at ω (rad/s); `None` at an exactly singular normal block.
     pub fn open_loop(&self, omega: f64) -> Result<Option<LoopMatrices>> {
         Ok(assemble(&self.mobility(omega)?, &self.linearised))
+    }
+
+    /// G alone at ω (rad/s) into the leading block of `g` ([`assemble_g`], the bits of
+    /// [`Self::open_loop`]'s G); its size, `None` at an exactly singular normal block.
+    pub fn open_loop_g(&self, omega: f64, g: &mut SmallMat) -> Result<Option<usize>> {
+        let n = 3 * self.linearised.len();
+        Ok(assemble_g(&self.mobility(omega)?, &self.linearised, g).then_some(n))
     }
 
     /// B, E and G continued to complex frequency `s` (1/s): the wheel's modal sum in its

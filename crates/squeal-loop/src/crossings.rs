@@ -103,7 +103,9 @@ struct Sample {
     lam: [C; MAX_N],
 }
 
-/// The frequency scan over [f_min, f_max] Hz for an open loop `g(ω) -> Option<(G, n)>`.
+/// The frequency scan over [f_min, f_max] Hz for an open loop `g(ω, G) -> Option<n>` that
+/// forms G(ω) (n×n) in the leading block of the matrix it is given (in the eigensolver's
+/// batch: no copy), `None` where it cannot be formed.
 ///
 /// Every eigensolve goes through a [`Batch`] of up to [`LANES`] matrices solved in SIMD lanes:
 /// the coarse grid in chunks; the refinement as a work list of intervals, whose midpoints
@@ -121,7 +123,7 @@ pub fn scan<F>(
     params: &ScanParams,
 ) -> ScanOutcome
 where
-    F: FnMut(f64) -> Option<(SmallMat, usize)>,
+    F: FnMut(f64, &mut SmallMat) -> Option<usize>,
 {
     let mut out = ScanOutcome::default();
     let grid = initial_grid(f_min_hz, f_max_hz, poles, params);
@@ -131,9 +133,7 @@ where
     for chunk in grid.chunks(LANES) {
         for &f in chunk {
             out.evaluations += 1;
-            if let Some((m, n)) = g(2.0 * PI * f) {
-                batch.push(f, m, n, 0);
-            }
+            batch.push(f, 0, |m| g(2.0 * PI * f, m));
         }
         batch.solve(|_, s| samples.extend(s));
     }
@@ -158,7 +158,7 @@ fn refine<F>(
     out: &mut ScanOutcome,
 ) -> Vec<Bracket>
 where
-    F: FnMut(f64) -> Option<(SmallMat, usize)>,
+    F: FnMut(f64, &mut SmallMat) -> Option<usize>,
 {
     // Intervals still to be judged, a stack of indices into `samples` (which the midpoints
     // join), and the brackets found in the final ones with their interval's start.
@@ -179,8 +179,7 @@ where
                 } else {
                     out.evaluations += 1;
                     let f = 0.5 * (a.f + b.f);
-                    if let Some((g, n)) = g(2.0 * PI * f) {
-                        batch.push(f, g, n, halved.len());
+                    if batch.push(f, halved.len(), |m| g(2.0 * PI * f, m)) {
                         halved.push((ia, ib, m));
                         continue;
                     }
@@ -241,11 +240,21 @@ struct Batch {
 }
 
 impl Batch {
-    /// Adds G = `m` (n×n) at f (at most [`LANES`] before [`Self::solve`]).
-    fn push(&mut self, f: f64, m: SmallMat, n: usize, tag: usize) {
+    /// Adds G at f, formed in place by `form` (which returns its size n, or `None`: then
+    /// nothing is added and the result is false); at most [`LANES`] before [`Self::solve`].
+    fn push(
+        &mut self,
+        f: f64,
+        tag: usize,
+        form: impl FnOnce(&mut SmallMat) -> Option<usize>,
+    ) -> bool {
         let k = self.len;
-        (self.f[k], self.m[k], self.n[k], self.tag[k]) = (f, m, n, tag);
+        let Some(n) = form(&mut self.m[k]) else {
+            return false;
+        };
+        (self.f[k], self.n[k], self.tag[k]) = (f, n, tag);
         self.len += 1;
+        true
     }
 
     /// Solves the batch and hands each matrix's sample (`None` where its eigenvalues are not
@@ -565,7 +574,7 @@ fn narrow<F>(
     params: &ScanParams,
     out: &mut ScanOutcome,
 ) where
-    F: FnMut(f64) -> Option<(SmallMat, usize)>,
+    F: FnMut(f64, &mut SmallMat) -> Option<usize>,
 {
     let tol = params.frequency_tolerance_hz;
     let mut open: Vec<usize> = (0..brackets.len()).collect();
@@ -575,14 +584,10 @@ fn narrow<F>(
                 continue;
             };
             out.evaluations += 1;
-            match g(2.0 * PI * f) {
-                Some((m, n)) => {
-                    batch.push(f, m, n, i);
-                    if batch.len == LANES {
-                        batch.solve(|i, s| brackets[i].take(s));
-                    }
-                }
-                None => brackets[i].take(None),
+            if !batch.push(f, i, |m| g(2.0 * PI * f, m)) {
+                brackets[i].take(None);
+            } else if batch.len == LANES {
+                batch.solve(|i, s| brackets[i].take(s));
             }
         }
         batch.solve(|i, s| brackets[i].take(s));
@@ -606,17 +611,19 @@ mod tests {
 
     /// A 1×1 "loop" g(ω) = D iω ω_n... with a known crossing: the single-DOF loop
     /// g = K φ² iω / (ω_n² − ω² + 2iζω_nω) is real at ω_n with value K φ²/(2ζω_n).
-    fn single_dof(
-        gain: f64,
-        fn_hz: f64,
-        zeta: f64,
-    ) -> impl FnMut(f64) -> Option<(SmallMat, usize)> {
+    fn single_dof(gain: f64, fn_hz: f64, zeta: f64) -> impl Fn(f64) -> C {
         move |w| {
             let wn = 2.0 * PI * fn_hz;
             let y = C::new(0.0, w) / C::new(wn * wn - w * w, 2.0 * zeta * wn * w);
-            let mut m = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
-            m[0][0] = y * gain * 2.0 * zeta * wn;
-            Some((m, 1))
+            y * gain * 2.0 * zeta * wn
+        }
+    }
+
+    /// The 1×1 loop of [`single_dof`] in the form [`scan`] takes.
+    fn one_by_one(g: impl Fn(f64) -> C) -> impl FnMut(f64, &mut SmallMat) -> Option<usize> {
+        move |w, m| {
+            m[0][0] = g(w);
+            Some(1)
         }
     }
 
@@ -628,7 +635,7 @@ mod tests {
                 damping_ratio: zeta,
             }];
             let out = scan(
-                single_dof(1.3, fn_hz, zeta),
+                one_by_one(single_dof(1.3, fn_hz, zeta)),
                 100.0,
                 5000.0,
                 &poles,
@@ -639,7 +646,7 @@ mod tests {
             assert!((c.frequency_hz - fn_hz).abs() < 0.01, "{c:?}");
             assert!((c.re_lambda - 1.3).abs() < 1e-3, "{c:?}");
             let below = scan(
-                single_dof(0.9, fn_hz, zeta),
+                one_by_one(single_dof(0.9, fn_hz, zeta)),
                 100.0,
                 5000.0,
                 &poles,
@@ -702,13 +709,13 @@ mod tests {
             (1.2, 3600.0, 2e-2),
             (1.05, 4400.0, 1e-3),
         ];
-        let mut parts: Vec<_> = modes.iter().map(|&(k, f, z)| single_dof(k, f, z)).collect();
-        let g = |w: f64| {
-            let mut m = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
-            for (i, part) in parts.iter_mut().enumerate() {
-                m[i][i] = part(w)?.0[0][0];
+        let parts: Vec<_> = modes.iter().map(|&(k, f, z)| single_dof(k, f, z)).collect();
+        let g = |w: f64, m: &mut SmallMat| {
+            *m = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
+            for (i, part) in parts.iter().enumerate() {
+                m[i][i] = part(w);
             }
-            Some((m, MAX_N))
+            Some(MAX_N)
         };
         let poles: Vec<Pole> = modes
             .iter()
@@ -732,7 +739,7 @@ mod tests {
         // (its locus passes the grid with a large jump that triggers refinement) as long as
         // a coarse sample falls inside the circle's reach, here within a few bandwidths.
         let out = scan(
-            single_dof(50.0, 1234.5, 1e-3),
+            one_by_one(single_dof(50.0, 1234.5, 1e-3)),
             100.0,
             5000.0,
             &[],

@@ -85,6 +85,7 @@ pub use occurrence::{
 };
 pub use open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
+    assemble_g,
 };
 pub use provenance::{Provenance, hex, nullable, sha256_hex};
 pub use study::{CaseRecord, MAX_THREADS, Study, drawn_track_table, some_case_succeeded};

@@ -77,12 +77,40 @@ pub struct LoopMatrices {
 /// Assembles B, E and G from the total mobility `y` and the contact laws. Returns `None` if
 /// the normal block is singular (an undamped normal resonance at exactly this frequency).
 pub fn assemble(y: &ContactMatrix, laws: &[LinearisedContact]) -> Option<LoopMatrices> {
+    let mut m = LoopMatrices {
+        contacts: laws.len(),
+        b: [[ZERO; MAX_N]; MAX_CONTACTS],
+        e: [[ZERO; MAX_N]; MAX_N],
+        g: [[ZERO; MAX_N]; MAX_N],
+    };
+    let formed = form(y, laws, &mut m.b, |i, j, v| m.e[i][j] = v, &mut m.g);
+    formed.then_some(m)
+}
+
+/// G alone (3nc × 3nc) into the leading block of `g` (the rest untouched), the same bits as
+/// [`assemble`]'s; false if the normal block is singular. The frequency scan forms each G in
+/// its eigensolver's batch this way, without B and E (their copies per evaluation were 5 %
+/// of a rigid-rail sweep).
+pub fn assemble_g(y: &ContactMatrix, laws: &[LinearisedContact], g: &mut SmallMat) -> bool {
+    let mut b = [[ZERO; MAX_N]; MAX_CONTACTS];
+    form(y, laws, &mut b, |_, _, _| {}, g)
+}
+
+/// B into `b`, E entry by entry to `e`, G into `g`; false (nothing written to `e` and `g`) if
+/// the normal block is singular.
+fn form(
+    y: &ContactMatrix,
+    laws: &[LinearisedContact],
+    b: &mut [[C; MAX_N]; MAX_CONTACTS],
+    e: impl FnMut(usize, usize, C),
+    g: &mut SmallMat,
+) -> bool {
     debug_assert!((1..=MAX_CONTACTS).contains(&laws.len()));
     // The contact count as a constant, so that the small loops below unroll.
     if laws.len() == 1 {
-        assemble_for::<1>(y, laws)
+        form_for::<1>(y, laws, b, e, g)
     } else {
-        assemble_for::<2>(y, laws)
+        form_for::<2>(y, laws, b, e, g)
     }
 }
 
@@ -99,14 +127,19 @@ const T_DOF: [usize; MAX_N] = [
 /// Loop-DOF index of the normal DOF of contact k.
 const N_DOF: [usize; MAX_CONTACTS] = [NORMAL, DOFS_PER_CONTACT + NORMAL];
 
-/// [`assemble`] for `NC` contacts (`laws.len() == NC`). Plain loops over constant bounds and
+/// [`form`] for `NC` contacts (`laws.len() == NC`). Plain loops over constant bounds and
 /// index tables, so that everything unrolls and inlines (the iterator sums of an earlier
 /// version were out-of-line calls, 13 % of a rigid-rail sweep); every sum is accumulated
-/// from zero in the same order as before, so G is the same to the bit.
-fn assemble_for<const NC: usize>(
+/// from zero in the same order as before, so G is the same to the bit. E is formed one
+/// contact's three rows at a time, just before the rows of G that need it.
+#[inline(always)]
+fn form_for<const NC: usize>(
     y: &ContactMatrix,
     laws: &[LinearisedContact],
-) -> Option<LoopMatrices> {
+    bm: &mut [[C; MAX_N]; MAX_CONTACTS],
+    mut e_out: impl FnMut(usize, usize, C),
+    g: &mut SmallMat,
+) -> bool {
     let nt = 3 * NC;
     // (Exactly zero is what |·| = 0 meant; a NaN entry fails `is_finite`.)
     let n = N_DOF;
@@ -116,19 +149,18 @@ fn assemble_for<const NC: usize>(
     if NC == 1 {
         let d = y[n[0]][n[0]];
         if d == ZERO || !d.is_finite() {
-            return None;
+            return false;
         }
         inv[0][0] = d.inv();
     } else {
         let (a, b, c, d) = (y[n[0]][n[0]], y[n[0]][n[1]], y[n[1]][n[0]], y[n[1]][n[1]]);
         let det = a * d - b * c;
         if det == ZERO || !det.is_finite() {
-            return None;
+            return false;
         }
         let r = det.inv();
         inv = [[d * r, -b * r], [-c * r, a * r]];
     }
-    let mut bm = [[ZERO; MAX_N]; MAX_CONTACTS];
     for k in 0..NC {
         for j in 0..nt {
             let mut sum = ZERO;
@@ -138,39 +170,73 @@ fn assemble_for<const NC: usize>(
             bm[k][j] = -sum;
         }
     }
-    let mut e = [[ZERO; MAX_N]; MAX_N];
-    for i in 0..nt {
-        for j in 0..nt {
-            let mut sum = ZERO;
-            for m in 0..NC {
-                sum += y[t[i]][n[m]] * bm[m][j];
+    for (c, law) in laws.iter().enumerate().take(NC) {
+        // E's rows 3c..3c+3.
+        let mut e = [[ZERO; MAX_N]; 3];
+        for (r, row) in e.iter_mut().enumerate() {
+            let i = 3 * c + r;
+            for j in 0..nt {
+                let mut sum = ZERO;
+                for m in 0..NC {
+                    sum += y[t[i]][n[m]] * bm[m][j];
+                }
+                row[j] = y[t[i]][t[j]] + sum;
+                e_out(i, j, row[j]);
             }
-            e[i][j] = y[t[i]][t[j]] + sum;
+        }
+        for r in 0..3 {
+            for j in 0..nt {
+                let mut ke = ZERO;
+                for m in 0..3 {
+                    ke += e[m][j] * law.k[r][m];
+                }
+                g[3 * c + r][j] = ke + bm[c][j] * law.h[r];
+            }
         }
     }
-    let mut g = [[ZERO; MAX_N]; MAX_N];
-    for i in 0..nt {
-        let (c, r) = (i / 3, i % 3);
-        let law = &laws[c];
-        for j in 0..nt {
-            let mut ke = ZERO;
-            for m in 0..3 {
-                ke += e[3 * c + m][j] * law.k[r][m];
-            }
-            g[i][j] = ke + bm[c][j] * law.h[r];
-        }
-    }
-    Some(LoopMatrices {
-        contacts: NC,
-        b: bm,
-        e,
-        g,
-    })
+    true
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// G formed alone is [`assemble`]'s G to the bit, for one and two contacts; the rest of
+    /// the matrix it is written into is left as it was.
+    #[test]
+    fn g_alone_is_the_assembled_g() {
+        let mut s = 3u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut y = [[ZERO; 8]; 8];
+        for row in y.iter_mut() {
+            for v in row.iter_mut() {
+                *v = C::new(next(), next());
+            }
+        }
+        let mut law = || LinearisedContact {
+            k: std::array::from_fn(|_| std::array::from_fn(|_| next())),
+            h: std::array::from_fn(|_| next()),
+        };
+        let laws = [law(), law()];
+        for nc in 1..=2 {
+            let full = assemble(&y, &laws[..nc]).unwrap();
+            let mark = C::new(7.0, -7.0);
+            let mut g = [[mark; MAX_N]; MAX_N];
+            assert!(assemble_g(&y, &laws[..nc], &mut g));
+            for i in 0..MAX_N {
+                for j in 0..MAX_N {
+                    let want = if i < 3 * nc && j < 3 * nc { full.g[i][j] } else { mark };
+                    assert_eq!(g[i][j].re.to_bits(), want.re.to_bits());
+                    assert_eq!(g[i][j].im.to_bits(), want.im.to_bits());
+                }
+            }
+        }
+    }
 
     /// G F_t = F_t for F solving the closed loop: checked by forming the forces explicitly.
     #[test]
