@@ -95,12 +95,21 @@ pub struct ScanOutcome {
     pub truncated: bool,
 }
 
-/// Eigenvalues of G at one frequency: n values.
+/// Eigenvalues of G at one frequency: n values, and their magnitudes (each read by the two
+/// intervals the sample bounds).
 #[derive(Debug, Clone, Copy)]
 struct Sample {
     f: f64,
     n: usize,
     lam: [C; MAX_N],
+    mag: [f64; MAX_N],
+}
+
+impl Sample {
+    fn new(f: f64, n: usize, lam: [C; MAX_N]) -> Self {
+        let mag = std::array::from_fn(|k| if k < n { abs(lam[k]) } else { 0.0 });
+        Self { f, n, lam, mag }
+    }
 }
 
 /// The frequency scan over [f_min, f_max] Hz for an open loop `g(ω, G) -> Option<n>` that
@@ -304,7 +313,7 @@ fn finish_sample(f: f64, m: &SmallMat, n: usize, mut lam: [C; MAX_N], ok: bool) 
     lam[..n]
         .iter()
         .all(|v| v.is_finite())
-        .then_some(Sample { f, n, lam })
+        .then(|| Sample::new(f, n, lam))
 }
 
 /// Eigenvalue loci on a grid of frequencies (Hz): for each frequency the n eigenvalues of G,
@@ -324,14 +333,14 @@ where
         if !eigenvalues(&mut m, n, &mut lam) {
             continue;
         }
-        let mut s = Sample { f, n, lam };
+        let mut s = Sample::new(f, n, lam);
         if let Some(p) = &prev {
             let m = match_eigenvalues(p, &s);
             let mut ordered = s.lam;
             for (i, &j) in m.iter().enumerate().take(n) {
                 ordered[i] = s.lam[j];
             }
-            s.lam = ordered;
+            s = Sample::new(f, n, ordered);
         }
         out.push((f, s.lam[..n].to_vec()));
         prev = Some(s);
@@ -440,7 +449,7 @@ fn needs_refinement(
     (0..a.n).any(|i| {
         let (la, lb) = (a.lam[i], b.lam[m[i]]);
         let d = abs(lb - la);
-        let (na, nb) = (abs(la), abs(lb));
+        let (na, nb) = (a.mag[i], b.mag[m[i]]);
         if na.max(nb) + d < 0.5 {
             return false;
         }
@@ -675,7 +684,7 @@ mod tests {
                     for v in lam.iter_mut().take(n) {
                         *v = C::new(next(), next());
                     }
-                    Sample { f: 0.0, n, lam }
+                    Sample::new(0.0, n, lam)
                 };
                 let (a, b) = (sample(), sample());
                 let mut pairs: Vec<(f64, usize, usize)> = (0..n)

@@ -25,7 +25,7 @@
 //! similarity that kept their eigenvalues but not always their last bits, so regrouping the
 //! grid, four lanes to eight, moved Re λ of rigid60's crossings by up to 2.2e-16.)
 
-use crate::eig_small::{EPS2, MAX_N, SmallMat, givens, safe_range_factor, wilkinson};
+use crate::eig_small::{EPS2, MAX_N, SmallMat, givens, safe_range_factor};
 use num_complex::Complex64 as C;
 
 /// Matrices solved at once.
@@ -122,7 +122,10 @@ fn solve(mats: &[SmallMat], n: usize, out: &mut [[C; MAX_N]; LANES], ok: &mut [b
     loop {
         zero_negligible_subdiagonals(&mut a, n);
         let (mut lo_all, mut hi_all) = (usize::MAX, 0usize);
-        let mut shift = ZC;
+        // Per lane the trailing 2×2 block (zero for a lane without a Wilkinson shift) or
+        // the exceptional shift.
+        let mut corner = [ZC; 4];
+        let mut exceptional = [None; LANES];
         // Each lane's own active window, rows lo..=h; empty for a finished lane.
         let mut window = [(usize::MAX, 0usize); LANES];
         for l in 0..LANES {
@@ -150,24 +153,87 @@ fn solve(mats: &[SmallMat], n: usize, out: &mut [[C; MAX_N]; LANES], ok: &mut [b
             lo_all = lo_all.min(lo);
             hi_all = hi_all.max(h);
             window[l] = (lo, h);
-            let s = if since[l] % 11 == 10 {
+            if since[l] % 11 == 10 {
                 // Exceptional shift against cycling.
                 let sub = a[h][h - 1].get(l);
-                a[h][h].get(l) + C::new(0.75 * crate::eig_small::abs(sub), 0.0)
+                exceptional[l] =
+                    Some(a[h][h].get(l) + C::new(0.75 * crate::eig_small::abs(sub), 0.0));
             } else {
-                wilkinson(
-                    a[h - 1][h - 1].get(l),
-                    a[h - 1][h].get(l),
-                    a[h][h - 1].get(l),
-                    a[h][h].get(l),
-                )
-            };
-            shift.set(l, s);
+                // The trailing 2×2 block of the window, for the Wilkinson shift.
+                corner[0].set(l, a[h - 1][h - 1].get(l));
+                corner[1].set(l, a[h - 1][h].get(l));
+                corner[2].set(l, a[h][h - 1].get(l));
+                corner[3].set(l, a[h][h].get(l));
+            }
         }
         if hi_all == 0 {
             break;
         }
+        let mut shift = wilkinson_lanes(&corner);
+        for (l, e) in exceptional.iter().enumerate() {
+            if let Some(e) = e {
+                shift.set(l, *e);
+            }
+        }
         qr_step(&mut a, lo_all, hi_all, &shift, &window);
+    }
+}
+
+/// [`crate::eig_small::wilkinson`]'s shift of the 2×2 blocks [[a, b], [c, d]] = `corner` in every lane, the
+/// same operations lane by lane (so the same bits: a square root is correctly rounded in a
+/// vector as in a scalar), with [`crate::eig_small::abs`]'s scaled norm in a lane whose
+/// square is not a normal number. Vectorised because eight scalar shifts per QR step, two
+/// square roots each, were 4 % of a rigid-rail sweep.
+#[inline(always)]
+fn wilkinson_lanes([a, b, c, d]: &[Cv; 4]) -> Cv {
+    // half = (a − d)/2, z = half² + bc.
+    let hr = lanes(|l| (a.re[l] - d.re[l]) * 0.5);
+    let hi = lanes(|l| (a.im[l] - d.im[l]) * 0.5);
+    let zr = lanes(|l| (hr[l] * hr[l] - hi[l] * hi[l]) + (b.re[l] * c.re[l] - b.im[l] * c.im[l]));
+    let zi = lanes(|l| (hr[l] * hi[l] + hi[l] * hr[l]) + (b.re[l] * c.im[l] + b.im[l] * c.re[l]));
+    // disc = √z (eig_small's algebraic square root).
+    let z2 = lanes(|l| zr[l] * zr[l] + zi[l] * zi[l]);
+    let mut mag = lanes(|l| z2[l].sqrt());
+    for l in 0..LANES {
+        if !(f64::MIN_POSITIVE..=f64::MAX).contains(&z2[l]) {
+            mag[l] = crate::eig_small::abs(C::new(zr[l], zi[l]));
+        }
+    }
+    let t = lanes(|l| (0.5 * (zr[l].abs() + mag[l])).sqrt());
+    let zero = lanes(|l| {
+        if zr[l] == 0.0 && zi[l] == 0.0 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    let dr = lanes(|l| {
+        let v = if zr[l] >= 0.0 {
+            t[l]
+        } else {
+            zi[l].abs() / (2.0 * t[l])
+        };
+        if zero[l] != 0.0 { 0.0 } else { v }
+    });
+    let di = lanes(|l| {
+        let v = if zr[l] >= 0.0 {
+            zi[l] / (2.0 * t[l])
+        } else {
+            t[l].copysign(zi[l])
+        };
+        if zero[l] != 0.0 { 0.0 } else { v }
+    });
+    // d + (half ± disc), the sign away from half.
+    let away = lanes(|l| {
+        if hr[l] * dr[l] + hi[l] * di[l] < 0.0 {
+            1.0
+        } else {
+            -1.0
+        }
+    });
+    Cv {
+        re: lanes(|l| d.re[l] + (hr[l] + away[l] * dr[l])),
+        im: lanes(|l| d.im[l] + (hi[l] + away[l] * di[l])),
     }
 }
 

@@ -230,7 +230,11 @@ mod tests {
             assert!(assemble_g(&y, &laws[..nc], &mut g));
             for i in 0..MAX_N {
                 for j in 0..MAX_N {
-                    let want = if i < 3 * nc && j < 3 * nc { full.g[i][j] } else { mark };
+                    let want = if i < 3 * nc && j < 3 * nc {
+                        full.g[i][j]
+                    } else {
+                        mark
+                    };
                     assert_eq!(g[i][j].re.to_bits(), want.re.to_bits());
                     assert_eq!(g[i][j].im.to_bits(), want.im.to_bits());
                 }
