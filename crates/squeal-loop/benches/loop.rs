@@ -137,6 +137,15 @@ fn bench(c: &mut Criterion) {
     c.bench_function("G(w), rigid60 (60 modes, rigid rail)", |b| {
         b.iter(|| r60_model.open_loop(black_box(w)).unwrap())
     });
+    // G alone, formed in place as the scan forms it (issue 15's fourth pass): against the
+    // line above, the cost of B, E and their copies.
+    c.bench_function("G(w) in place (open_loop_g), rigid60", |b| {
+        let mut g = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
+        b.iter(|| {
+            r60_model.open_loop_g(black_box(w), &mut g).unwrap();
+            black_box(&g);
+        })
+    });
     c.bench_function("one (case, frequency): G(w) + eigenvalues, rigid60", |b| {
         b.iter(|| eig(&r60_model.open_loop(black_box(w)).unwrap().unwrap().g))
     });

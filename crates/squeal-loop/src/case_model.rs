@@ -305,6 +305,20 @@ impl<'a> CaseModel<'a> {
     /// so that at s = iω this is G(ω) up to the fit's error in band); `None` at an exactly
     /// singular normal block.
     pub fn open_loop_at(&self, s: C) -> Result<Option<LoopMatrices>> {
+        Ok(assemble(&self.mobility_at(s)?, &self.linearised))
+    }
+
+    /// G alone at complex frequency `s` into the leading block of `g` (the bits of
+    /// [`Self::open_loop_at`]'s G, as [`Self::open_loop_g`]); its size, `None` at an exactly
+    /// singular normal block.
+    pub fn open_loop_g_at(&self, s: C, g: &mut SmallMat) -> Result<Option<usize>> {
+        let n = 3 * self.linearised.len();
+        Ok(assemble_g(&self.mobility_at(s)?, &self.linearised, g).then_some(n))
+    }
+
+    /// The total mobility at the contacts continued to complex frequency `s`
+    /// ([`Self::open_loop_at`]).
+    fn mobility_at(&self, s: C) -> Result<ContactMatrix> {
         let mut y = [[C::new(0.0, 0.0); 8]; 8];
         self.wheel
             .mobility_at(s, &mut y)
@@ -327,7 +341,7 @@ impl<'a> CaseModel<'a> {
             let n = DOFS_PER_CONTACT * k + 2;
             y[n][n] += s / a.linearisation.state.hertz.stiffness_n_per_m;
         }
-        Ok(assemble(&y, &self.linearised))
+        Ok(y)
     }
 
     /// The linearised contact laws in loop order.

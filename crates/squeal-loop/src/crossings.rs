@@ -402,9 +402,11 @@ fn match_by_distances(d: &[[f64; MAX_N]; MAX_N], n: usize, nb: usize) -> [usize;
         }
         best
     };
+    // The first pass, every column free: a plain `<` orders the distances as `total_cmp`
+    // does (they are squares of finite numbers: never NaN, never −0).
     let mut best = [usize::MAX; MAX_N];
-    for i in 0..n {
-        best[i] = closest(&d[i], &used);
+    for (b, row) in best.iter_mut().zip(d).take(n) {
+        *b = (1..n).fold(0, |k, j| if row[j] < row[k] { j } else { k });
     }
     // The usual case between neighbouring samples: the rows' closest columns are distinct.
     // Then the greedy gives every row its own (no row can lose its column to another), so

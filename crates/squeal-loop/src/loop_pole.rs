@@ -55,7 +55,8 @@ const RESIDUAL_FLOOR: f64 = 1e-10;
 
 /// G(s) (n×n), `None` where it cannot be formed (an exactly singular normal block).
 fn loop_matrix(case: &CaseModel, s: C) -> Result<Option<(SmallMat, usize)>> {
-    Ok(case.open_loop_at(s)?.map(|m| (m.g, 3 * m.contacts)))
+    let mut g = [[C::new(0.0, 0.0); MAX_N]; MAX_N];
+    Ok(case.open_loop_g_at(s, &mut g)?.map(|n| (g, n)))
 }
 
 /// The eigenvalue of `g` (n×n) nearest `previous`.
