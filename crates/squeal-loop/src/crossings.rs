@@ -11,15 +11,16 @@
 //!    stiffened — the paper's shift of squeal above the natural frequency), each at
 //!    ω_p (1 + k ζ_p) for a few k so that a half-power band is sampled however light the
 //!    damping; these matrices are all known before any is solved, so their eigenvalues are
-//!    found [`LANES`] at a time in SIMD lanes ([`eigenvalues_lanes`]; the refinement's and
-//!    the narrowing's one by one, [`eigenvalues`]);
+//!    found [`LANES`] at a time in SIMD lanes ([`eigenvalues_lanes`]; so are the
+//!    refinement's and the narrowing's below, gathered across the case's intervals and
+//!    brackets; a batch of fewer than four goes one at a time, [`eigenvalues`]);
 //! 2. eigenvalues matched between neighbouring samples by distance (greedy over the n²
 //!    pairs); an interval is halved while a matched eigenvalue moves by more than
 //!    `max_relative_change · (1 + |λ|)` or its match is ambiguous (loci of no interest, that
 //!    stay below 0.5 in modulus, are exempt);
 //! 3. every sign change of Im λ_j with Re λ_j possibly above one is narrowed to
-//!    `frequency_tolerance_hz` (regula falsi, Illinois variant: [`bisect`]) and kept if
-//!    Re λ_j > 1 there.
+//!    `frequency_tolerance_hz` (regula falsi, Illinois variant: [`Bracket`], all of a case's
+//!    brackets in lock-step) and kept if Re λ_j > 1 there.
 //!
 //! This frequency scan of one case ([`scan`]) is not the Monte Carlo over cases that the
 //! `squeal sweep` command runs ([`crate::Study`]).

@@ -201,17 +201,21 @@ fn form_for<const NC: usize>(
 mod tests {
     use super::*;
 
-    /// G formed alone is [`assemble`]'s G to the bit, for one and two contacts; the rest of
-    /// the matrix it is written into is left as it was.
-    #[test]
-    fn g_alone_is_the_assembled_g() {
-        let mut s = 3u64;
-        let mut next = || {
+    /// Numbers in [−½, ½) from a linear congruential sequence started at `seed`.
+    fn uniform(mut s: u64) -> impl FnMut() -> f64 {
+        move || {
             s = s
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        }
+    }
+
+    /// G formed alone is [`assemble`]'s G to the bit, for one and two contacts; the rest of
+    /// the matrix it is written into is left as it was.
+    #[test]
+    fn g_alone_is_the_assembled_g() {
+        let mut next = uniform(3);
         let mut y = [[ZERO; 8]; 8];
         for row in y.iter_mut() {
             for v in row.iter_mut() {
@@ -248,13 +252,7 @@ mod tests {
         // A random symmetric Y and arbitrary laws; for any tangential force vector F_t, with
         // F_n = B F_t the normal sliding velocities vanish and G F_t = K V_t + H F_n.
         let mut y = [[ZERO; 8]; 8];
-        let mut s = 1u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut next = uniform(1);
         for i in 0..8 {
             for j in i..8 {
                 let v = C::new(next(), next());
