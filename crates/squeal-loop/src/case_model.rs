@@ -4,9 +4,11 @@
 //! analysis: the frequency-domain loop here and the time domain (`squeal-time`) read
 //! everything of the case from it.
 
+use crate::eig_small::SmallMat;
 use crate::error::{LoopError, Result};
 use crate::open_loop::{
     ContactMatrix, DOFS_PER_CONTACT, LinearisedContact, LoopMatrices, MAX_CONTACTS, assemble,
+    assemble_g,
 };
 use contact_fastsim::{
     ContactGeometry, ContactLaw, ContactMaterial, Creepage, FastsimParams, FrictionModel,
@@ -290,12 +292,33 @@ impl<'a> CaseModel<'a> {
         Ok(assemble(&self.mobility(omega)?, &self.linearised))
     }
 
+    /// G alone at ω (rad/s) into the leading block of `g` ([`assemble_g`], the bits of
+    /// [`Self::open_loop`]'s G); its size, `None` at an exactly singular normal block.
+    pub fn open_loop_g(&self, omega: f64, g: &mut SmallMat) -> Result<Option<usize>> {
+        let n = 3 * self.linearised.len();
+        Ok(assemble_g(&self.mobility(omega)?, &self.linearised, g).then_some(n))
+    }
+
     /// B, E and G continued to complex frequency `s` (1/s): the wheel's modal sum in its
     /// Laplace form ([`ContactModes::mobility_at`]), the Hertz springs `s/k_H`, and the rail
     /// (none when rigid; an elastic one through its rational fit, [`RailFit::mobility_at`],
     /// so that at s = iω this is G(ω) up to the fit's error in band); `None` at an exactly
     /// singular normal block.
     pub fn open_loop_at(&self, s: C) -> Result<Option<LoopMatrices>> {
+        Ok(assemble(&self.mobility_at(s)?, &self.linearised))
+    }
+
+    /// G alone at complex frequency `s` into the leading block of `g` (the bits of
+    /// [`Self::open_loop_at`]'s G, as [`Self::open_loop_g`]); its size, `None` at an exactly
+    /// singular normal block.
+    pub fn open_loop_g_at(&self, s: C, g: &mut SmallMat) -> Result<Option<usize>> {
+        let n = 3 * self.linearised.len();
+        Ok(assemble_g(&self.mobility_at(s)?, &self.linearised, g).then_some(n))
+    }
+
+    /// The total mobility at the contacts continued to complex frequency `s`
+    /// ([`Self::open_loop_at`]).
+    fn mobility_at(&self, s: C) -> Result<ContactMatrix> {
         let mut y = [[C::new(0.0, 0.0); 8]; 8];
         self.wheel
             .mobility_at(s, &mut y)
@@ -318,7 +341,7 @@ impl<'a> CaseModel<'a> {
             let n = DOFS_PER_CONTACT * k + 2;
             y[n][n] += s / a.linearisation.state.hertz.stiffness_n_per_m;
         }
-        Ok(assemble(&y, &self.linearised))
+        Ok(y)
     }
 
     /// The linearised contact laws in loop order.
