@@ -398,6 +398,8 @@ fn march<T: Real>(
     let mut c0_t = [zero; LANES];
     let mut c1_t = [zero; LANES];
     let mut gb = [0.0; LANES];
+    // 1/gb² (0 in unused lanes): the tangent's (s/g²) q' by a product, not a division.
+    let mut gb_inv2 = [0.0; LANES];
     for l in 0..LANES {
         let (dx, half, y) = (s.dx[l], s.half_length[l], s.y[l]);
         step_t[l] = (kx - ks * y) * dx;
@@ -406,6 +408,11 @@ fn march<T: Real>(
         gb[l] = match bound {
             TractionBound::Parabolic => bound_scale * dx * dx,
             TractionBound::Elliptic => bound_scale * dx,
+        };
+        gb_inv2[l] = if gb[l] > 0.0 {
+            1.0 / (gb[l] * gb[l])
+        } else {
+            0.0
         };
     }
     let mut tangent = T::March::new(&step_t, &c0_t, &c1_t);
@@ -432,9 +439,9 @@ fn march<T: Real>(
         let fi = i as f64;
         // (a(y)² − x_c²) / dx² at centre i, the same for every strip.
         let t = (fi - 0.5) * (n - fi + 0.5);
-        let shape = match bound {
-            TractionBound::Parabolic => t,
-            TractionBound::Elliptic => t.sqrt(),
+        let (shape, shape_inv2) = match bound {
+            TractionBound::Parabolic => (t, 1.0 / (t * t)),
+            TractionBound::Elliptic => (t.sqrt(), 1.0 / t),
         };
         for l in 0..LANES {
             let mut qx = px[l] - step_x[l];
@@ -454,7 +461,12 @@ fn march<T: Real>(
             e.qx[l] = qx;
             e.qy[l] = qy;
             e.scale[l] = scale;
-            let slide = if sliding { scale / (g * g) } else { 0.0 };
+            // 1/g² as 1/gb² · 1/shape² (round-off apart): only the derivatives use it.
+            let slide = if sliding {
+                scale * (gb_inv2[l] * shape_inv2)
+            } else {
+                0.0
+            };
             e.slide_x[l] = slide * qx;
             e.slide_y[l] = slide * qy;
             e.xc[l] = xc;
