@@ -41,6 +41,7 @@
 //! every mode that moves a contact starts with a contact velocity of v_p.
 
 mod contact_solve;
+mod mode_bank;
 mod record;
 
 pub(crate) use record::Recorder;
@@ -53,6 +54,7 @@ use crate::rail_model::RailStepper;
 use crate::simulation::{ContactSample, SolverStats, SteadyContact};
 use crate::time_domain::SimulationParams;
 use contact_solve::linearised_jacobian;
+use mode_bank::ModeBank;
 use rand::{Rng, SeedableRng};
 use squeal_loop::{CaseModel, StackedSelectors};
 
@@ -61,7 +63,8 @@ pub const INITIAL_WINDOW_S: f64 = 0.02;
 /// Jacobian refreshes allowed per step.
 const MAX_REFRESHES: usize = 8;
 
-/// One wheel mode: its exact step over h, its shapes and its state (q, q̇).
+/// One wheel mode: its exact step over h, its shapes and its start state (q, q̇); stepped
+/// as a row of a [`ModeBank`].
 struct ModeState {
     step: ModalStep,
     /// Contact-frame shape ψ_m.
@@ -71,10 +74,6 @@ struct ModeState {
     omega: f64,
     zeta: f64,
     x: [f64; 2],
-    x_pred: [f64; 2],
-    /// The modal force ψ_m · f of the last step end (the start force of the next step),
-    /// formed once per step by `Stepper::modal_pass`.
-    p: f64,
 }
 
 /// Sums over the modes of the committed state, for the record phase: Σ ψ_m q_m, Σ ψ_m q̇_m,
@@ -105,7 +104,7 @@ pub(crate) struct Stepper<'c> {
     sel: &'c StackedSelectors,
     /// Contact DOFs, 4 per active contact.
     nd: usize,
-    modes: Vec<ModeState>,
+    modes: ModeBank,
     /// The record phase's sums over the committed state of the modes.
     committed: ModalSums,
     /// Σ ψ_m x*_m of the next step's prediction (displacement, velocity).
@@ -182,7 +181,7 @@ impl<'c> Stepper<'c> {
             contacts,
             sel: case.selectors(),
             nd,
-            modes,
+            modes: ModeBank::new(&modes),
             committed: ModalSums::default(),
             predicted: [[0.0; ND]; 2],
             rail,
@@ -206,12 +205,7 @@ impl<'c> Stepper<'c> {
         };
         s.newton = s.newton_matrix(&s.jacobian.0, &s.jacobian.1)?;
         // The force of the start: zero displacement, the perturbed modal velocities.
-        let mut vw = [0.0; ND];
-        for m in &s.modes {
-            for i in 0..nd {
-                vw[i] += m.psi[i] * m.x[1];
-            }
-        }
+        let vw = s.modes.contact_velocity(nd);
         (s.f, s.details) = s.contact_forces(&[0.0; ND], &vw, 0.0)?;
         s.f_prev = s.f;
         s.f_prev2 = s.f;
@@ -260,20 +254,11 @@ impl<'c> Stepper<'c> {
         self.stats.steps += 1;
     }
 
-    /// The one pass over the modes per step (they are read once instead of three times):
-    /// the modal force `p = ψ_m · f` of the last step end force f and, with `commit`, the
-    /// end-of-step state `x = x* + b p`; then the record phase's sums over that state
-    /// ([`ModalSums`]) and the next step's prediction `x* = Φ x + a p` with `Σ ψ_m x*`.
-    /// Every sum runs over the modes in order, as in separate passes. The pass runs in code
-    /// compiled for AVX2 where the CPU has it (pulp's runtime dispatch, as FASTSIM's grid):
-    /// the same operations in the same order, none fused, so the same bits on any CPU.
+    /// The one pass over the modes per step ([`ModeBank::pass`]): the modal force of the last
+    /// step end force f, with `commit` the end-of-step state, the record phase's sums over it
+    /// and the next step's prediction.
     fn modal_pass(&mut self, commit: bool) {
-        (self.committed, self.predicted) = pulp::Arch::new().dispatch(ModalPass {
-            modes: &mut self.modes,
-            f: &self.f,
-            nd: self.nd,
-            commit,
-        });
+        (self.committed, self.predicted) = self.modes.pass(&self.f, self.nd, commit);
     }
 
     /// One step of length h ending at time t.
@@ -328,57 +313,9 @@ fn perturbed_modes(case: &CaseModel, params: &SimulationParams, h: f64) -> Vec<M
                 omega: m.omega_rad_s,
                 zeta: m.damping_ratio,
                 x: [0.0, v0],
-                x_pred: [0.0; 2],
-                p: 0.0,
             }
         })
         .collect()
-}
-
-/// [`Stepper::modal_pass`] as a pulp operation (its body inlined into the target-feature
-/// function).
-struct ModalPass<'a> {
-    modes: &'a mut [ModeState],
-    f: &'a [f64; ND],
-    nd: usize,
-    commit: bool,
-}
-
-impl pulp::WithSimd for ModalPass<'_> {
-    type Output = (ModalSums, [[f64; ND]; 2]);
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
-        let nd = self.nd;
-        let mut c = ModalSums::default();
-        let mut pred = [[0.0; ND]; 2];
-        for m in self.modes.iter_mut() {
-            m.p = dot(&m.psi[..nd], &self.f[..nd]);
-            if self.commit {
-                m.x = [
-                    m.x_pred[0] + m.step.b[0] * m.p,
-                    m.x_pred[1] + m.step.b[1] * m.p,
-                ];
-            }
-            let [q, qd] = m.x;
-            // Over all ND entries of ψ (fixed length: whole vector registers); those past
-            // 4 nc are never read.
-            for i in 0..ND {
-                c.uw[i] += m.psi[i] * q;
-                c.vw[i] += m.psi[i] * qd;
-            }
-            for d in 0..6 {
-                c.point0[d] += m.phi0[d] * qd;
-            }
-            c.damping_power += 2.0 * m.zeta * m.omega * qd * qd;
-            c.wheel_energy += 0.5 * (qd * qd + m.omega * m.omega * q * q);
-            m.x_pred = m.step.predict(m.x, m.p);
-            for i in 0..ND {
-                pred[0][i] += m.psi[i] * m.x_pred[0];
-                pred[1][i] += m.psi[i] * m.x_pred[1];
-            }
-        }
-        (c, pred)
-    }
 }
 
 /// `C_u = Σ_m b_{m,0} ψ_mψ_mᵀ + S U₀ Sᵀ`, `C_v = Σ_m b_{m,1} ψ_mψ_mᵀ + S V₀ Sᵀ`.

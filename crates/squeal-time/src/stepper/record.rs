@@ -49,10 +49,10 @@ impl Recorder {
     /// the balance (friction, modal damping, rail, wheel and Hertz energies).
     pub fn record(&mut self, n: usize, t: f64, s: &Stepper) {
         if n >= self.window_start {
-            self.modal_rows.extend(s.modes.iter().map(|m| m.x[1]));
+            self.modal_rows.extend(s.modes.velocities());
         }
         if n < self.initial_steps {
-            self.initial_rows.extend(s.modes.iter().map(|m| m.x[1]));
+            self.initial_rows.extend(s.modes.velocities());
         }
         if n.is_multiple_of(self.record_every) {
             self.samples.push(sample(t, s));

@@ -1,0 +1,367 @@
+//! The wheel's modes as a structure of arrays: one contiguous row per quantity over the modes
+//! (padded to a whole number of [`W`]-wide blocks with inert modes), so that the per-step
+//! pass runs across the modes in vector registers instead of along each mode's short
+//! vectors.
+//!
+//! The pass ([`ModeBank::pass`]) is the former per-mode loop of `Stepper::modal_pass`: the
+//! modal force `p = ψ_m · f`, with `commit` the end-of-step state `x = x* + b p`, the record
+//! phase's sums over that state, and the next prediction `x* = Φ x + a p` with its `Σ ψ_m x*`.
+//! Each mode's own arithmetic is unchanged (the same operations in the same order: p, x and
+//! x* are the same bits as before); the sums over the modes are formed in [`W`] interleaved
+//! partial sums (mode m in partial m mod W), added at the end in a fixed order, so they
+//! differ from the mode-order sums by round-off only (≈ 473 ε relative at most) and are the
+//! same on every CPU and thread count. Compiled for AVX2 where the CPU has it (pulp's `V3`
+//! token, checked at run time), the row sums in explicit four-lane registers ([`Quad`]); no
+//! operation is fused, so the bits do not depend on it (tested against the plain path). The
+//! row sums run several rows side by side so that the adder's latency is not the bound:
+//! the pass's share of case 0's profile went from 11.1 % to 9.7 % (docs/performance.md,
+//! issue 20 fifth pass).
+
+use super::{ModalSums, ModeState};
+use crate::dense::ND;
+
+/// Modes per block: one AVX2 register of `f64`.
+const W: usize = 4;
+
+/// One quantity over all modes, block by block.
+type Row = Vec<[f64; W]>;
+
+/// The modes' steps, shapes and states, row by row (see the module docs).
+pub(super) struct ModeBank {
+    /// Number of real modes (the rest of the last block is inert: zero shapes and state).
+    modes: usize,
+    /// Contact-frame shapes ψ, one row per contact DOF.
+    psi: [Row; ND],
+    /// Point-0 shapes φ, one row per DOF of point 0.
+    phi0: [Row; 6],
+    /// Φ, a and b of each mode's exact step.
+    phi: [[Row; 2]; 2],
+    a: [Row; 2],
+    b: [Row; 2],
+    /// 2ζω and ω² (damping power and energy).
+    damping: Row,
+    omega2: Row,
+    /// State (q, q̇), its prediction x* and the modal force p of the last step end.
+    x: [Row; 2],
+    x_pred: [Row; 2],
+    p: Row,
+}
+
+/// The W partial sums of one quantity, added in a fixed order.
+fn reduce(v: [f64; W]) -> f64 {
+    (v[0] + v[1]) + (v[2] + v[3])
+}
+
+impl ModeBank {
+    /// The bank of `modes` (their order is kept: mode m is lane m mod W of block m / W).
+    pub fn new(modes: &[ModeState]) -> Self {
+        let blocks = modes.len().div_ceil(W);
+        let row = |f: &dyn Fn(&ModeState) -> f64| -> Row {
+            let mut r = vec![[0.0; W]; blocks];
+            for (m, mode) in modes.iter().enumerate() {
+                r[m / W][m % W] = f(mode);
+            }
+            r
+        };
+        Self {
+            modes: modes.len(),
+            psi: std::array::from_fn(|i| row(&|m| m.psi[i])),
+            phi0: std::array::from_fn(|d| row(&|m| m.phi0[d])),
+            phi: std::array::from_fn(|i| std::array::from_fn(|j| row(&|m| m.step.phi[i][j]))),
+            a: std::array::from_fn(|i| row(&|m| m.step.a[i])),
+            b: std::array::from_fn(|i| row(&|m| m.step.b[i])),
+            damping: row(&|m| 2.0 * m.zeta * m.omega),
+            omega2: row(&|m| m.omega * m.omega),
+            x: std::array::from_fn(|i| row(&|m| m.x[i])),
+            x_pred: [row(&|_| 0.0), row(&|_| 0.0)],
+            p: row(&|_| 0.0),
+        }
+    }
+
+    /// The modal velocities q̇ in mode order.
+    pub fn velocities(&self) -> impl Iterator<Item = f64> + '_ {
+        self.x[1].iter().flatten().copied().take(self.modes)
+    }
+
+    /// `Σ_m ψ_m q̇_m` over the first `nd` contact DOFs (the start's wheel velocity).
+    pub fn contact_velocity(&self, nd: usize) -> [f64; ND] {
+        let mut v = [0.0; ND];
+        for (i, vi) in v.iter_mut().enumerate().take(nd) {
+            *vi = row_dot(Quad::Plain, &self.psi[i], &self.x[1]);
+        }
+        v
+    }
+
+    /// The one pass per step over the modes for the end-of-step force f (module docs): the
+    /// sums over the committed state and `Σ ψ_m x*_m` (displacement, velocity).
+    pub fn pass(&mut self, f: &[f64; ND], nd: usize, commit: bool) -> (ModalSums, [[f64; ND]; 2]) {
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = pulp::x86::V3::try_new();
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2: Option<()> = None;
+        let op = Pass {
+            bank: self,
+            f,
+            nd,
+            commit,
+            quad: avx2.map_or(Quad::Plain, Quad::Avx2),
+        };
+        match avx2 {
+            #[cfg(target_arch = "x86_64")]
+            Some(simd) => simd.vectorize(|| pulp::WithSimd::with_simd(op, simd)),
+            _ => pulp::WithSimd::with_simd(op, pulp::Scalar::new()),
+        }
+    }
+}
+
+/// How the four lanes of a block are multiplied and added: in one AVX2 register where the
+/// CPU has it (explicitly: written over the blocks, the vectoriser splits each lane into its
+/// own reduction across blocks instead), else as plain arrays. The same IEEE product and sum
+/// per lane either way, so the same bits.
+#[derive(Clone, Copy)]
+enum Quad {
+    #[cfg(target_arch = "x86_64")]
+    Avx2(pulp::x86::V3),
+    Plain,
+}
+
+/// `Σ_m x_m y_m` over two rows, in W partial sums.
+#[inline(always)]
+fn row_dot(quad: Quad, x: &[[f64; W]], y: &[[f64; W]]) -> f64 {
+    dots(quad, [x], [y])[0]
+}
+
+/// N row sums `Σ_m x_{r,m} y_{r,m}` side by side, each in W partial sums: N independent
+/// chains of additions, so that the adder's latency is not the bound.
+#[inline(always)]
+fn dots<const N: usize>(quad: Quad, x: [&[[f64; W]]; N], y: [&[[f64; W]]; N]) -> [f64; N] {
+    let blocks = x.iter().chain(&y).map(|r| r.len()).min().unwrap_or(0);
+    match quad {
+        #[cfg(target_arch = "x86_64")]
+        Quad::Avx2(simd) => {
+            let quad = |b: &[f64; W]| pulp::f64x4(b[0], b[1], b[2], b[3]);
+            let mut s = [simd.splat_f64x4(0.0); N];
+            for k in 0..blocks {
+                for r in 0..N {
+                    s[r] = simd.add_f64x4(s[r], simd.mul_f64x4(quad(&x[r][k]), quad(&y[r][k])));
+                }
+            }
+            s.map(|v| reduce([v.0, v.1, v.2, v.3]))
+        }
+        Quad::Plain => {
+            let mut s = [[0.0; W]; N];
+            for k in 0..blocks {
+                for r in 0..N {
+                    for l in 0..W {
+                        s[r][l] += x[r][k][l] * y[r][k][l];
+                    }
+                }
+            }
+            s.map(reduce)
+        }
+    }
+}
+
+/// [`ModeBank::pass`] as a pulp operation (its body inlined into the target-feature function).
+struct Pass<'a> {
+    bank: &'a mut ModeBank,
+    f: &'a [f64; ND],
+    nd: usize,
+    commit: bool,
+    quad: Quad,
+}
+
+impl pulp::WithSimd for Pass<'_> {
+    type Output = (ModalSums, [[f64; ND]; 2]);
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
+        let Self {
+            bank,
+            f,
+            nd,
+            commit,
+            quad,
+        } = self;
+        let ModeBank {
+            psi,
+            phi0,
+            phi,
+            a,
+            b,
+            damping,
+            omega2,
+            x,
+            x_pred,
+            p,
+            ..
+        } = bank;
+        let [q_row, qd_row] = x;
+        let [qp_row, qdp_row] = x_pred;
+        // The state, block by block: p, x and x* of each mode exactly as in the per-mode
+        // form (`dot` in DOF order, `ModalStep::predict`'s sums).
+        for k in 0..p.len() {
+            let mut pk = [0.0; W];
+            for (row, fi) in psi[..nd].iter().zip(f) {
+                let r = &row[k];
+                for l in 0..W {
+                    pk[l] += r[l] * fi;
+                }
+            }
+            p[k] = pk;
+            let (mut q, mut qd) = (q_row[k], qd_row[k]);
+            if commit {
+                let (b0, b1) = (&b[0][k], &b[1][k]);
+                for l in 0..W {
+                    q[l] = qp_row[k][l] + b0[l] * pk[l];
+                    qd[l] = qdp_row[k][l] + b1[l] * pk[l];
+                }
+                q_row[k] = q;
+                qd_row[k] = qd;
+            }
+            let (mut qp, mut qdp) = ([0.0; W], [0.0; W]);
+            let ([p00, p01], [p10, p11]) = (&phi[0], &phi[1]);
+            let (a0, a1) = (&a[0][k], &a[1][k]);
+            for l in 0..W {
+                qp[l] = p00[k][l] * q[l] + p01[k][l] * qd[l] + a0[l] * pk[l];
+                qdp[l] = p10[k][l] * q[l] + p11[k][l] * qd[l] + a1[l] * pk[l];
+            }
+            qp_row[k] = qp;
+            qdp_row[k] = qdp;
+        }
+        let mut out = ModalSums::default();
+        let mut predicted = [[0.0; ND]; 2];
+        for (i, row) in psi[..nd].iter().enumerate() {
+            [out.uw[i], out.vw[i], predicted[0][i], predicted[1][i]] =
+                dots(quad, [row; 4], [q_row, qd_row, qp_row, qdp_row]);
+        }
+        out.point0 = dots(quad, phi0.each_ref().map(|r| &r[..]), [&qd_row[..]; 6]);
+        let (mut power, mut energy) = ([0.0; W], [0.0; W]);
+        for (((q, qd), c), w2) in q_row
+            .iter()
+            .zip(qd_row.iter())
+            .zip(damping.iter())
+            .zip(omega2.iter())
+        {
+            for l in 0..W {
+                power[l] += c[l] * qd[l] * qd[l];
+                energy[l] += 0.5 * (qd[l] * qd[l] + w2[l] * q[l] * q[l]);
+            }
+        }
+        out.damping_power = reduce(power);
+        out.wheel_energy = reduce(energy);
+        (out, predicted)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::modal_step::ModalStep;
+
+    /// Five modes (one full block and one partial) with shapes, steps and states.
+    fn modes() -> Vec<ModeState> {
+        (0..5)
+            .map(|m| {
+                let mf = m as f64;
+                let omega = 2.0 * std::f64::consts::PI * (300.0 + 410.0 * mf);
+                let zeta = 1e-3 * (1.0 + mf);
+                ModeState {
+                    step: ModalStep::new(omega, zeta, 1e-5),
+                    psi: std::array::from_fn(|i| ((3 * m + 5 * i) % 7) as f64 * 0.1 - 0.3),
+                    phi0: std::array::from_fn(|d| ((m + 2 * d) % 5) as f64 * 0.2 - 0.4),
+                    omega,
+                    zeta,
+                    x: [1e-7 * (mf - 2.0), 3e-3 * (1.0 - 0.4 * mf)],
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    // Bit-for-bit equality is the claim: the same lane arithmetic in both paths.
+    #[allow(clippy::float_cmp)]
+    fn the_avx2_pass_is_the_plain_pass_bit_for_bit() {
+        // The dispatched pass (AVX2 registers where the CPU has them) against the plain
+        // arrays on the same modes, over three steps: sums and states identical.
+        let modes = modes();
+        let (mut fast, mut plain) = (ModeBank::new(&modes), ModeBank::new(&modes));
+        let f: [f64; ND] = std::array::from_fn(|i| 100.0 * (i as f64 - 3.5));
+        for commit in [false, true, true] {
+            let got = fast.pass(&f, ND, commit);
+            let want = pulp::WithSimd::with_simd(
+                Pass {
+                    bank: &mut plain,
+                    f: &f,
+                    nd: ND,
+                    commit,
+                    quad: Quad::Plain,
+                },
+                pulp::Scalar::new(),
+            );
+            assert_eq!(got.0.uw, want.0.uw);
+            assert_eq!(got.0.vw, want.0.vw);
+            assert_eq!(got.0.point0, want.0.point0);
+            assert_eq!(got.0.damping_power, want.0.damping_power);
+            assert_eq!(got.0.wheel_energy, want.0.wheel_energy);
+            assert_eq!(got.1, want.1);
+            assert_eq!(fast.x_pred, plain.x_pred);
+        }
+    }
+
+    #[test]
+    // p, x and x* are claimed bit-identical to the per-mode loop: exact equality.
+    #[allow(clippy::float_cmp)]
+    fn the_pass_is_the_per_mode_loop_up_to_the_order_of_the_mode_sums() {
+        // Reference: the per-mode loop in mode order. p, x and x* must be the same bits; the
+        // sums within a few ε of their terms' magnitude.
+        let mut reference = modes();
+        let mut bank = ModeBank::new(&reference);
+        // The per-mode loop's own state: x* and p of each mode.
+        let mut x_pred = vec![[0.0; 2]; reference.len()];
+        let mut p = vec![0.0; reference.len()];
+        let nd = ND;
+        let f: [f64; ND] = std::array::from_fn(|i| 100.0 * (i as f64 - 3.5));
+        for commit in [false, true, true] {
+            let (got, predicted) = bank.pass(&f, nd, commit);
+            let (mut uw, mut pred0, mut point0, mut energy) = ([0.0; ND], [0.0; ND], [0.0; 6], 0.0);
+            let mut scale = 0.0f64;
+            for (k, m) in reference.iter_mut().enumerate() {
+                p[k] = crate::dense::dot(&m.psi, &f);
+                if commit {
+                    m.x = [
+                        x_pred[k][0] + m.step.b[0] * p[k],
+                        x_pred[k][1] + m.step.b[1] * p[k],
+                    ];
+                }
+                let [q, qd] = m.x;
+                x_pred[k] = m.step.predict(m.x, p[k]);
+                for i in 0..ND {
+                    uw[i] += m.psi[i] * q;
+                    pred0[i] += m.psi[i] * x_pred[k][0];
+                    scale = scale.max((m.psi[i] * q).abs());
+                }
+                for d in 0..6 {
+                    point0[d] += m.phi0[d] * qd;
+                }
+                energy += 0.5 * (qd * qd + m.omega * m.omega * q * q);
+            }
+            let velocities: Vec<f64> = bank.velocities().collect();
+            let want: Vec<f64> = reference.iter().map(|m| m.x[1]).collect();
+            assert_eq!(velocities, want);
+            for m in 0..reference.len() {
+                assert_eq!(bank.x_pred[0][m / W][m % W], x_pred[m][0]);
+                assert_eq!(bank.x_pred[1][m / W][m % W], x_pred[m][1]);
+                assert_eq!(bank.p[m / W][m % W], p[m]);
+            }
+            let close = |a: f64, b: f64, s: f64| (a - b).abs() <= 8.0 * f64::EPSILON * s;
+            for i in 0..ND {
+                assert!(close(got.uw[i], uw[i], scale), "uw[{i}]");
+                assert!(close(predicted[0][i], pred0[i], 10.0 * scale), "x*[{i}]");
+            }
+            for d in 0..6 {
+                assert!(close(got.point0[d], point0[d], 1e-2), "point0[{d}]");
+            }
+            assert!(close(got.wheel_energy, energy, energy));
+        }
+    }
+}
