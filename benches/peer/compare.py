@@ -1,7 +1,7 @@
 """The project and its NumPy peer side by side, in one run, on one scenario (README.md).
 
     python benches/peer/compare.py [--scenario fixtures/rigid60/scenario.json]
-        [--squeal target/release/squeal] [--threads 2] [--repeat 3]
+        [--squeal target/release/squeal] [--threads 2] [--repeat 7]
 
 Steps: the per-case inputs are exported (`peer_inputs` example; not timed); then
 `squeal sweep SCENARIO --threads T --no-figures` and the peer (`loop_peer.py`, T processes)
@@ -9,6 +9,11 @@ run alternately, project first and last, each timed by its wall clock; the uptim
 average is printed before and after. Last, the crossings are compared: for every crossing
 the project reports, whether the peer has one of the same sense within 2 Hz (its grid is
 1 Hz and it interpolates linearly), and the squealing cases of both.
+
+Seven runs of the project by default: its sweep takes about 0.3 s, and on a shared host the
+same deterministic work has taken from 0.6 to 1.0 s of CPU in consecutive runs, so the
+median of three short runs moved the ratio by ±25 %; each of the peer's 25 s runs averages
+that out by itself (docs/performance.md, "After the merge of 2026-12-24").
 """
 
 import argparse
@@ -61,7 +66,7 @@ def main():
     p.add_argument("--scenario", default=os.path.join(ROOT, "fixtures/rigid60/scenario.json"))
     p.add_argument("--squeal", default=os.path.join(ROOT, "target/release/squeal"))
     p.add_argument("--threads", type=int, default=2)
-    p.add_argument("--repeat", type=int, default=3, help="runs of the project (the peer runs repeat - 1 times, at least once)")
+    p.add_argument("--repeat", type=int, default=7, help="runs of the project (the peer runs repeat - 1 times, at least once)")
     p.add_argument("--no-closed-loop", action="store_true", help="run the project with analysis.closed_loop false")
     a = p.parse_args()
     work = tempfile.mkdtemp(prefix="squeal-peer-")
