@@ -312,14 +312,10 @@ pub fn write_case(
     let label = &run.label;
     // The time history's text (the largest file) on another core while the analysis
     // files are computed.
-    let (history, analysis) = std::thread::scope(|s| {
-        let history = s.spawn(|| time_history_csv(&run.simulation));
-        let analysis = analysis_files(&run.simulation, report_params, &run.sound);
-        let history = history
-            .join()
-            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        (history, analysis)
-    });
+    let (history, analysis) = alongside(
+        || time_history_csv(&run.simulation),
+        || analysis_files(&run.simulation, report_params, &run.sound),
+    );
     let history = history?;
     set.write_csv(&format!("{label}/time_history.csv"), &history)?;
     write_after_history(set, run, analysis?)?;
@@ -379,33 +375,33 @@ pub fn simulate_and_write_case(
     let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
     let failed = std::sync::atomic::AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel();
-    let (simulation, beside) = std::thread::scope(|s| {
-        let beside = s.spawn(|| {
+    let (beside, simulation) = alongside(
+        || {
             let done = beside_the_stepping(source, setup, &model, history, rx);
             failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
             done
-        });
-        // A failure beside stops the stepping (its error is the one reported).
-        let mut progress = |done, total| {
-            !failed.load(std::sync::atomic::Ordering::Relaxed) && progress(done, total)
-        };
-        let simulation = setup.time_domain.simulate_observed(
-            &model,
-            &mut progress,
-            &mut |chunk: RecordedChunk| {
-                // A send fails only when the thread beside has stopped on an error.
-                if let Some(w) = chunk.initial_window {
-                    let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
-                }
-                let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
-            },
-        );
-        drop(tx);
-        let beside = beside
-            .join()
-            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        (simulation, beside)
-    });
+        },
+        || {
+            // A failure beside stops the stepping (its error is the one reported).
+            let mut progress = |done, total| {
+                !failed.load(std::sync::atomic::Ordering::Relaxed) && progress(done, total)
+            };
+            let simulation = setup.time_domain.simulate_observed(
+                &model,
+                &mut progress,
+                &mut |chunk: RecordedChunk| {
+                    // A send fails only when the thread beside has stopped on an error.
+                    if let Some(w) = chunk.initial_window {
+                        let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
+                    }
+                    let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
+                },
+            );
+            // The channel closed: the thread beside finishes what it was sent.
+            drop(tx);
+            simulation
+        },
+    );
     let beside = beside?;
     let simulation = simulation.with_context(|| format!("{label}: simulating"))?;
     let linear_tones = beside
@@ -418,22 +414,20 @@ pub fn simulate_and_write_case(
     // After the last step, all at once: the time history's landing (its sync, some 50 ms of
     // disk for 30 MB) on a thread of its own, and on the rayon pool the report (the sound's
     // modal spectra), the spectra and the figures.
-    let (landed, (report, (spectra, pictures))) = std::thread::scope(|s| {
-        let landed = s.spawn(|| set.land(beside.history));
-        let rest = rayon::join(
-            || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
-            || {
-                rayon::join(
-                    || spectra_files(&simulation, params),
-                    || staged.map(|f| f.draw(&simulation)).transpose(),
-                )
-            },
-        );
-        let landed = landed
-            .join()
-            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-        (landed, rest)
-    });
+    let (landed, (report, (spectra, pictures))) = alongside(
+        || set.land(beside.history),
+        || {
+            rayon::join(
+                || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
+                || {
+                    rayon::join(
+                        || spectra_files(&simulation, params),
+                        || staged.map(|f| f.draw(&simulation)).transpose(),
+                    )
+                },
+            )
+        },
+    );
     landed?;
     let (report, sound) = report?;
     let mut analysis = spectra?;
@@ -552,4 +546,18 @@ pub fn cases_csv(rows: &[(CaseLabel, CaseReport)]) -> String {
         );
     }
     s
+}
+
+/// `a` on a thread of its own while `b` runs on this one; both results, a panic of either
+/// raised here. A plain thread, not a rayon task, so that `a` (a channel's receiver, a sync
+/// to disk, a file's text) never holds one of the pool's workers that `b` uses.
+pub fn alongside<A: Send, B>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> (A, B) {
+    std::thread::scope(|s| {
+        let a = s.spawn(a);
+        let b = b();
+        let a = a
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        (a, b)
+    })
 }

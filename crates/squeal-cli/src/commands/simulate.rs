@@ -173,14 +173,10 @@ pub fn run(args: &Args) -> Result<()> {
         // The output folder is prepared (with --force, an earlier set removed: some 50 ms of
         // unlinking a case's 40 MB) beside the set-up's rail table and fit; its error first,
         // as when it was prepared before.
-        let (set, setup) = std::thread::scope(|s| {
-            let set = s.spawn(|| args.input.results(&source));
-            let setup = simulate::setup(&source, &options);
-            let set = set
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (set, setup)
-        });
+        let (set, setup) = simulate::alongside(
+            || args.input.results(&source),
+            || simulate::setup(&source, &options),
+        );
         let mut set = set?;
         let setup = setup?;
         let rows = simulate_cases(&mut set, &source, &setup, &cases, figures)?;
