@@ -12,12 +12,32 @@ use super::output::{Canvas, Format};
 use crate::error::Result;
 use std::path::{Path, PathBuf};
 
+/// An empty scratch folder for one test, removed when the test passes and kept after a
+/// failure (to look at what was written): without that, every run left a dozen folders in
+/// the system's temporary directory.
+pub(crate) struct ScratchDir(PathBuf);
+
+impl std::ops::Deref for ScratchDir {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for ScratchDir {
+    fn drop(&mut self) {
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
 /// An empty scratch folder for one test.
-pub(crate) fn out_dir(name: &str) -> PathBuf {
+pub(crate) fn out_dir(name: &str) -> ScratchDir {
     let dir = std::env::temp_dir().join(format!("squeal-figures-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("creating a scratch folder");
-    dir
+    ScratchDir(dir)
 }
 
 /// The text contents of an SVG written by plotters (each `<text ...>` element holds its
