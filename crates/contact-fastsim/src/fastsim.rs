@@ -393,27 +393,23 @@ fn march<T: Real>(
     bound: TractionBound,
 ) -> Sums<T> {
     let zero = T::constant(0.0);
-    // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); bound coefficient.
+    // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); the bound
+    // coefficient gb (g = gb · shape) as 1/gb² (0 in unused lanes): the saturation test and
+    // factor by ρ = |q|²/gb², and the tangent's (s/g²) q', by products, not divisions.
     let mut step_t = [zero; LANES];
     let mut c0_t = [zero; LANES];
     let mut c1_t = [zero; LANES];
-    let mut gb = [0.0; LANES];
-    // 1/gb² (0 in unused lanes): the tangent's (s/g²) q' by a product, not a division.
     let mut gb_inv2 = [0.0; LANES];
     for l in 0..LANES {
         let (dx, half, y) = (s.dx[l], s.half_length[l], s.y[l]);
         step_t[l] = (kx - ks * y) * dx;
         c0_t[l] = (ky + ks * half) * dx;
         c1_t[l] = ks * dx * dx;
-        gb[l] = match bound {
+        let gb = match bound {
             TractionBound::Parabolic => bound_scale * dx * dx,
             TractionBound::Elliptic => bound_scale * dx,
         };
-        gb_inv2[l] = if gb[l] > 0.0 {
-            1.0 / (gb[l] * gb[l])
-        } else {
-            0.0
-        };
+        gb_inv2[l] = if gb > 0.0 { 1.0 / (gb * gb) } else { 0.0 };
     }
     let mut tangent = T::March::new(&step_t, &c0_t, &c1_t);
     let (step_x, c0, c1) = (step_t.map(T::value), c0_t.map(T::value), c1_t.map(T::value));
@@ -421,6 +417,10 @@ fn march<T: Real>(
     // first full step then lands on the exact traction at the first centre.
     let mut px: [f64; LANES] = std::array::from_fn(|l| 0.5 * step_x[l]);
     let mut py: [f64; LANES] = std::array::from_fn(|l| 0.5 * c0[l] + 0.125 * c1[l]);
+    // The py step at the current centre, c0 − c1 (i − 1), by running differences.
+    let mut step_y = c0;
+    // Σ px, Σ py and Σ (i − ½) py; the moment's Σ x_c py = a(y) Σ py − dx Σ (i − ½) py
+    // after the march (x_c = a(y) − (i − ½) dx): fewer operations per element.
     let mut sums = Sums {
         px: [0.0; LANES],
         py: [0.0; LANES],
@@ -437,27 +437,29 @@ fn march<T: Real>(
     let n = nx as f64;
     for i in 1..=nx {
         let fi = i as f64;
-        // (a(y)² − x_c²) / dx² at centre i, the same for every strip.
-        let t = (fi - 0.5) * (n - fi + 0.5);
-        let (shape, shape_inv2) = match bound {
-            TractionBound::Parabolic => (t, 1.0 / (t * t)),
-            TractionBound::Elliptic => (t.sqrt(), 1.0 / t),
+        let w = fi - 0.5;
+        // (a(y)² − x_c²) / dx² at centre i, the same for every strip, and its square.
+        let t = w * (n - w);
+        let (shape, shape2, shape_inv2) = match bound {
+            TractionBound::Parabolic => (t, t * t, 1.0 / (t * t)),
+            TractionBound::Elliptic => (t.sqrt(), t, 1.0 / t),
         };
         for l in 0..LANES {
             let mut qx = px[l] - step_x[l];
-            let mut qy = py[l] - (c0[l] - c1[l] * (fi - 1.0));
-            let g = gb[l] * shape;
+            let mut qy = py[l] - step_y[l];
+            step_y[l] -= c1[l];
+            // |q|² / g² = ρ / shape² with ρ = |q|²/gb² (0 in unused lanes: they stick).
             let r2 = qx * qx + qy * qy;
-            let sliding = r2 > g * g;
-            let scale = if sliding { g / r2.sqrt() } else { 1.0 };
+            let rho = r2 * gb_inv2[l];
+            let sliding = rho > shape2;
+            let scale = if sliding { shape / rho.sqrt() } else { 1.0 };
             qx *= scale;
             qy *= scale;
             px[l] = qx;
             py[l] = qy;
-            let xc = s.half_length[l] - (fi - 0.5) * s.dx[l];
             sums.px[l] += qx;
             sums.py[l] += qy;
-            sums.xpy[l] += xc * qy;
+            sums.xpy[l] += w * qy;
             e.qx[l] = qx;
             e.qy[l] = qy;
             e.scale[l] = scale;
@@ -469,9 +471,12 @@ fn march<T: Real>(
             };
             e.slide_x[l] = slide * qx;
             e.slide_y[l] = slide * qy;
-            e.xc[l] = xc;
+            e.xc[l] = s.half_length[l] - w * s.dx[l];
         }
         tangent.element(fi, &e);
+    }
+    for l in 0..LANES {
+        sums.xpy[l] = s.half_length[l] * sums.py[l] - s.dx[l] * sums.xpy[l];
     }
     let mut out = Sums {
         px: [zero; LANES],
