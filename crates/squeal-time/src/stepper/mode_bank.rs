@@ -15,13 +15,23 @@
 //! operation is fused, so the bits do not depend on it (tested against the plain path). The
 //! row sums run several rows side by side so that the adder's latency is not the bound:
 //! the pass's share of case 0's profile went from 11.1 % to 9.7 % (docs/performance.md,
-//! issue 20 fifth pass).
+//! issue 20 fifth pass). The state and the sums run chunk by chunk of [`CHUNK`] blocks, so
+//! that the rows are read from the L2 cache once per step, not once per sum (the partial sums
+//! carried across the chunks: the same bits); the pass's share 10.2 % → 8.0 % (sixth pass).
 
 use super::{ModalSums, ModeState};
 use crate::dense::ND;
 
 /// Modes per block: one AVX2 register of `f64`.
 const W: usize = 4;
+
+/// Blocks per chunk of the pass: the state loop and every row sum run over one chunk before
+/// the next (its ≈ 30 rows, 15 KB, stay in the L1 cache), instead of each sum streaming the
+/// whole bank (≈ 110 KB for 473 modes) from L2 again.
+const CHUNK: usize = 16;
+
+/// The W partial sums of a row sum, carried from chunk to chunk.
+type Partials = [f64; W];
 
 /// One quantity over all modes, block by block.
 type Row = Vec<[f64; W]>;
@@ -128,28 +138,36 @@ enum Quad {
 /// `Σ_m x_m y_m` over two rows, in W partial sums.
 #[inline(always)]
 fn row_dot(quad: Quad, x: &[[f64; W]], y: &[[f64; W]]) -> f64 {
-    dots(quad, [x], [y])[0]
+    let mut s = [[0.0; W]];
+    dots(quad, &mut s, [x], [y]);
+    reduce(s[0])
 }
 
-/// N row sums `Σ_m x_{r,m} y_{r,m}` side by side, each in W partial sums: N independent
-/// chains of additions, so that the adder's latency is not the bound.
+/// N row sums `Σ_m x_{r,m} y_{r,m}` side by side, added to their W partial sums `s`: N
+/// independent chains of additions, so that the adder's latency is not the bound. Each
+/// partial adds its blocks in block order, so a sum over the chunks of a row is the same bits
+/// as over the whole row.
 #[inline(always)]
-fn dots<const N: usize>(quad: Quad, x: [&[[f64; W]]; N], y: [&[[f64; W]]; N]) -> [f64; N] {
+fn dots<const N: usize>(
+    quad: Quad,
+    s: &mut [Partials; N],
+    x: [&[[f64; W]]; N],
+    y: [&[[f64; W]]; N],
+) {
     let blocks = x.iter().chain(&y).map(|r| r.len()).min().unwrap_or(0);
     match quad {
         #[cfg(target_arch = "x86_64")]
         Quad::Avx2(simd) => {
             let quad = |b: &[f64; W]| pulp::f64x4(b[0], b[1], b[2], b[3]);
-            let mut s = [simd.splat_f64x4(0.0); N];
+            let mut v = s.map(|p| quad(&p));
             for k in 0..blocks {
                 for r in 0..N {
-                    s[r] = simd.add_f64x4(s[r], simd.mul_f64x4(quad(&x[r][k]), quad(&y[r][k])));
+                    v[r] = simd.add_f64x4(v[r], simd.mul_f64x4(quad(&x[r][k]), quad(&y[r][k])));
                 }
             }
-            s.map(|v| reduce([v.0, v.1, v.2, v.3]))
+            *s = v.map(|v| [v.0, v.1, v.2, v.3]);
         }
         Quad::Plain => {
-            let mut s = [[0.0; W]; N];
             for k in 0..blocks {
                 for r in 0..N {
                     for l in 0..W {
@@ -157,7 +175,6 @@ fn dots<const N: usize>(quad: Quad, x: [&[[f64; W]]; N], y: [&[[f64; W]]; N]) ->
                     }
                 }
             }
-            s.map(reduce)
         }
     }
 }
@@ -197,56 +214,70 @@ impl pulp::WithSimd for Pass<'_> {
         } = bank;
         let [q_row, qd_row] = x;
         let [qp_row, qdp_row] = x_pred;
-        // The state, block by block: p, x and x* of each mode exactly as in the per-mode
-        // form (`dot` in DOF order, `ModalStep::predict`'s sums).
-        for k in 0..p.len() {
-            let mut pk = [0.0; W];
-            for (row, fi) in psi[..nd].iter().zip(f) {
-                let r = &row[k];
+        // Per contact DOF: Σψq, Σψq̇, Σψx*, Σψẋ*; the point-0 sums; power and energy.
+        let mut psi_sums = [[[0.0; W]; 4]; ND];
+        let mut point0 = [[0.0; W]; 6];
+        let (mut power, mut energy) = ([0.0; W], [0.0; W]);
+        for start in (0..p.len()).step_by(CHUNK) {
+            let chunk = start..(start + CHUNK).min(p.len());
+            // The state, block by block: p, x and x* of each mode exactly as in the per-mode
+            // form (`dot` in DOF order, `ModalStep::predict`'s sums).
+            for k in chunk.clone() {
+                let mut pk = [0.0; W];
+                for (row, fi) in psi[..nd].iter().zip(f) {
+                    let r = &row[k];
+                    for l in 0..W {
+                        pk[l] += r[l] * fi;
+                    }
+                }
+                p[k] = pk;
+                let (mut q, mut qd) = (q_row[k], qd_row[k]);
+                if commit {
+                    let (b0, b1) = (&b[0][k], &b[1][k]);
+                    for l in 0..W {
+                        q[l] = qp_row[k][l] + b0[l] * pk[l];
+                        qd[l] = qdp_row[k][l] + b1[l] * pk[l];
+                    }
+                    q_row[k] = q;
+                    qd_row[k] = qd;
+                }
+                let (mut qp, mut qdp) = ([0.0; W], [0.0; W]);
+                let ([p00, p01], [p10, p11]) = (&phi[0], &phi[1]);
+                let (a0, a1) = (&a[0][k], &a[1][k]);
                 for l in 0..W {
-                    pk[l] += r[l] * fi;
+                    qp[l] = p00[k][l] * q[l] + p01[k][l] * qd[l] + a0[l] * pk[l];
+                    qdp[l] = p10[k][l] * q[l] + p11[k][l] * qd[l] + a1[l] * pk[l];
+                }
+                qp_row[k] = qp;
+                qdp_row[k] = qdp;
+            }
+            // The chunk's share of the sums, while its rows are in the L1 cache.
+            let state = [&q_row[chunk.clone()], &qd_row[chunk.clone()]];
+            let pred = [&qp_row[chunk.clone()], &qdp_row[chunk.clone()]];
+            for (row, sums) in psi[..nd].iter().zip(&mut psi_sums) {
+                let row = &row[chunk.clone()];
+                dots(quad, sums, [row; 4], [state[0], state[1], pred[0], pred[1]]);
+            }
+            dots(
+                quad,
+                &mut point0,
+                phi0.each_ref().map(|r| &r[chunk.clone()]),
+                [state[1]; 6],
+            );
+            for k in chunk {
+                let (q, qd, c, w2) = (&q_row[k], &qd_row[k], &damping[k], &omega2[k]);
+                for l in 0..W {
+                    power[l] += c[l] * qd[l] * qd[l];
+                    energy[l] += 0.5 * (qd[l] * qd[l] + w2[l] * q[l] * q[l]);
                 }
             }
-            p[k] = pk;
-            let (mut q, mut qd) = (q_row[k], qd_row[k]);
-            if commit {
-                let (b0, b1) = (&b[0][k], &b[1][k]);
-                for l in 0..W {
-                    q[l] = qp_row[k][l] + b0[l] * pk[l];
-                    qd[l] = qdp_row[k][l] + b1[l] * pk[l];
-                }
-                q_row[k] = q;
-                qd_row[k] = qd;
-            }
-            let (mut qp, mut qdp) = ([0.0; W], [0.0; W]);
-            let ([p00, p01], [p10, p11]) = (&phi[0], &phi[1]);
-            let (a0, a1) = (&a[0][k], &a[1][k]);
-            for l in 0..W {
-                qp[l] = p00[k][l] * q[l] + p01[k][l] * qd[l] + a0[l] * pk[l];
-                qdp[l] = p10[k][l] * q[l] + p11[k][l] * qd[l] + a1[l] * pk[l];
-            }
-            qp_row[k] = qp;
-            qdp_row[k] = qdp;
         }
         let mut out = ModalSums::default();
         let mut predicted = [[0.0; ND]; 2];
-        for (i, row) in psi[..nd].iter().enumerate() {
-            [out.uw[i], out.vw[i], predicted[0][i], predicted[1][i]] =
-                dots(quad, [row; 4], [q_row, qd_row, qp_row, qdp_row]);
+        for (i, sums) in psi_sums.iter().enumerate().take(nd) {
+            [out.uw[i], out.vw[i], predicted[0][i], predicted[1][i]] = sums.map(reduce);
         }
-        out.point0 = dots(quad, phi0.each_ref().map(|r| &r[..]), [&qd_row[..]; 6]);
-        let (mut power, mut energy) = ([0.0; W], [0.0; W]);
-        for (((q, qd), c), w2) in q_row
-            .iter()
-            .zip(qd_row.iter())
-            .zip(damping.iter())
-            .zip(omega2.iter())
-        {
-            for l in 0..W {
-                power[l] += c[l] * qd[l] * qd[l];
-                energy[l] += 0.5 * (qd[l] * qd[l] + w2[l] * q[l] * q[l]);
-            }
-        }
+        out.point0 = point0.map(reduce);
         out.damping_power = reduce(power);
         out.wheel_energy = reduce(energy);
         (out, predicted)
@@ -260,7 +291,12 @@ mod tests {
 
     /// Five modes (one full block and one partial) with shapes, steps and states.
     fn modes() -> Vec<ModeState> {
-        (0..5)
+        many_modes(5)
+    }
+
+    /// `n` modes with shapes, steps and states.
+    fn many_modes(n: usize) -> Vec<ModeState> {
+        (0..n)
             .map(|m| {
                 let mf = m as f64;
                 let omega = 2.0 * std::f64::consts::PI * (300.0 + 410.0 * mf);
@@ -305,6 +341,38 @@ mod tests {
             assert_eq!(got.0.wheel_energy, want.0.wheel_energy);
             assert_eq!(got.1, want.1);
             assert_eq!(fast.x_pred, plain.x_pred);
+        }
+    }
+
+    #[test]
+    // The chunked sums are claimed the same bits as whole-row sums: exact equality.
+    #[allow(clippy::float_cmp)]
+    fn the_sums_over_chunks_are_the_whole_row_sums_bit_for_bit() {
+        // Two and a half chunks of blocks: each partial sum must add its blocks in block order
+        // across the chunk boundaries, as one pass over the whole row would.
+        let modes = many_modes(W * (2 * CHUNK + CHUNK / 2) + 3);
+        let mut bank = ModeBank::new(&modes);
+        let f: [f64; ND] = std::array::from_fn(|i| 100.0 * (i as f64 - 3.5));
+        for commit in [false, true, true] {
+            let (got, predicted) = bank.pass(&f, ND, commit);
+            let whole = |x: &Row, y: &Row| {
+                let mut s = [0.0; W];
+                for (xk, yk) in x.iter().zip(y) {
+                    for l in 0..W {
+                        s[l] += xk[l] * yk[l];
+                    }
+                }
+                reduce(s)
+            };
+            for i in 0..ND {
+                assert_eq!(got.uw[i], whole(&bank.psi[i], &bank.x[0]));
+                assert_eq!(got.vw[i], whole(&bank.psi[i], &bank.x[1]));
+                assert_eq!(predicted[0][i], whole(&bank.psi[i], &bank.x_pred[0]));
+                assert_eq!(predicted[1][i], whole(&bank.psi[i], &bank.x_pred[1]));
+            }
+            for d in 0..6 {
+                assert_eq!(got.point0[d], whole(&bank.phi0[d], &bank.x[1]));
+            }
         }
     }
 
