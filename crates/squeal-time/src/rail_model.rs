@@ -117,14 +117,17 @@ impl RailStepper {
             for j in 0..b {
                 p.x_pred[j] = p.e * p.x[j] + p.w0 * self.r_prev[p.dofs[j]];
             }
-            for i in 0..b {
-                let (mut su, mut sv) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
-                for j in 0..b {
-                    su += p.r[i * b + j] * p.x_pred[j];
-                    sv += p.ra[i * b + j] * p.x_pred[j];
+            // Only the real parts are used: `(R x).re = Σ R.re x.re − R.im x.im`, the same
+            // operations and order as the real part of the complex sum (the same bits), at
+            // half its products.
+            for (i, (r, ra)) in p.r.chunks_exact(b).zip(p.ra.chunks_exact(b)).enumerate() {
+                let (mut su, mut sv) = (0.0, 0.0);
+                for ((r, ra), x) in r.iter().zip(ra).zip(&p.x_pred) {
+                    su += r.re * x.re - r.im * x.im;
+                    sv += ra.re * x.re - ra.im * x.im;
                 }
-                u[p.dofs[i]] += p.factor * su.re;
-                v[p.dofs[i]] += p.factor * sv.re;
+                u[p.dofs[i]] += p.factor * su;
+                v[p.dofs[i]] += p.factor * sv;
             }
         }
         (u, v)
