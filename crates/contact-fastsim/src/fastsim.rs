@@ -284,8 +284,8 @@ struct Sums<T> {
 pub(crate) trait MarchTangent<T>: Sized {
     /// The derivatives of the per-lane increments: the px step, and py's `c0 − c1 (i − 1)`.
     fn new(step_x: &[T; LANES], c0: &[T; LANES], c1: &[T; LANES]) -> Self;
-    /// One element at centre `fi` (1-based) of every lane.
-    fn element(&mut self, fi: f64, element: &Element);
+    /// The next element of every lane (centres 1, 2, … in turn).
+    fn element(&mut self, element: &Element);
     /// Lane l's sums `(Σ px, Σ py, Σ x py)` with their values.
     fn sums(&self, l: usize, values: [f64; 3]) -> [T; 3];
 }
@@ -310,7 +310,7 @@ impl MarchTangent<f64> for NoTangent {
         Self
     }
     #[inline(always)]
-    fn element(&mut self, _: f64, _: &Element) {}
+    fn element(&mut self, _: &Element) {}
     #[inline(always)]
     fn sums(&self, _: usize, values: [f64; 3]) -> [f64; 3] {
         values
@@ -320,7 +320,8 @@ impl MarchTangent<f64> for NoTangent {
 /// Derivatives with respect to N inputs, one row of lanes per input.
 pub(crate) struct LaneTangent<const N: usize> {
     step_x: [[f64; LANES]; N],
-    c0: [[f64; LANES]; N],
+    /// The py step's derivative at the next centre, c0 − c1 (i − 1), by running differences.
+    step_y: [[f64; LANES]; N],
     c1: [[f64; LANES]; N],
     px: [[f64; LANES]; N],
     py: [[f64; LANES]; N],
@@ -343,7 +344,7 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
         let zero = [[0.0; LANES]; N];
         Self {
             step_x,
-            c0,
+            step_y: c0,
             c1,
             px,
             py,
@@ -354,11 +355,12 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
     }
 
     #[inline(always)]
-    fn element(&mut self, fi: f64, e: &Element) {
+    fn element(&mut self, e: &Element) {
         for k in 0..N {
             for l in 0..LANES {
                 let dqx = self.px[k][l] - self.step_x[k][l];
-                let dqy = self.py[k][l] - (self.c0[k][l] - self.c1[k][l] * (fi - 1.0));
+                let dqy = self.py[k][l] - self.step_y[k][l];
+                self.step_y[k][l] -= self.c1[k][l];
                 let dot = e.qx[l] * dqx + e.qy[l] * dqy;
                 let dx = e.scale[l] * dqx - e.slide_x[l] * dot;
                 let dy = e.scale[l] * dqy - e.slide_y[l] * dot;
@@ -419,8 +421,9 @@ fn march<T: Real>(
     let mut py: [f64; LANES] = std::array::from_fn(|l| 0.5 * c0[l] + 0.125 * c1[l]);
     // The py step at the current centre, c0 − c1 (i − 1), by running differences.
     let mut step_y = c0;
-    // Σ px, Σ py and Σ (i − ½) py; the moment's Σ x_c py = a(y) Σ py − dx Σ (i − ½) py
-    // after the march (x_c = a(y) − (i − ½) dx): fewer operations per element.
+    // Σ px, Σ py = S_n and T = Σ_i S_i (S_i = Σ_{k≤i} py_k): the moment's
+    // Σ x_c py = a(y) S_n − dx Σ (i − ½) py = dx T − (a(y) + dx/2) S_n after the march
+    // (x_c = a(y) − (i − ½) dx, Σ i py_i = (n + 1) S_n − T): an addition per element.
     let mut sums = Sums {
         px: [0.0; LANES],
         py: [0.0; LANES],
@@ -459,7 +462,7 @@ fn march<T: Real>(
             py[l] = qy;
             sums.px[l] += qx;
             sums.py[l] += qy;
-            sums.xpy[l] += w * qy;
+            sums.xpy[l] += sums.py[l];
             e.qx[l] = qx;
             e.qy[l] = qy;
             e.scale[l] = scale;
@@ -473,10 +476,10 @@ fn march<T: Real>(
             e.slide_y[l] = slide * qy;
             e.xc[l] = s.half_length[l] - w * s.dx[l];
         }
-        tangent.element(fi, &e);
+        tangent.element(&e);
     }
     for l in 0..LANES {
-        sums.xpy[l] = s.half_length[l] * sums.py[l] - s.dx[l] * sums.xpy[l];
+        sums.xpy[l] = s.dx[l] * sums.xpy[l] - (s.half_length[l] + 0.5 * s.dx[l]) * sums.py[l];
     }
     let mut out = Sums {
         px: [zero; LANES],
