@@ -441,21 +441,24 @@ fn march<T: Real>(
     for i in 1..=nx {
         let fi = i as f64;
         let w = fi - 0.5;
-        // (a(y)² − x_c²) / dx² at centre i, the same for every strip, and its square.
+        // (a(y)² − x_c²) / dx² at centre i, the same for every strip.
         let t = w * (n - w);
-        let (shape, shape2, shape_inv2) = match bound {
-            TractionBound::Parabolic => (t, t * t, 1.0 / (t * t)),
-            TractionBound::Elliptic => (t.sqrt(), t, 1.0 / t),
+        let (shape, shape_inv2) = match bound {
+            TractionBound::Parabolic => (t, 1.0 / (t * t)),
+            TractionBound::Elliptic => (t.sqrt(), 1.0 / t),
         };
         for l in 0..LANES {
             let mut qx = px[l] - step_x[l];
             let mut qy = py[l] - step_y[l];
             step_y[l] -= c1[l];
-            // |q|² / g² = ρ / shape² with ρ = |q|²/gb² (0 in unused lanes: they stick).
+            // |q|² / g² = ρ / shape² with ρ = |q|²/gb² (0 in unused lanes).
             let r2 = qx * qx + qy * qy;
             let rho = r2 * gb_inv2[l];
-            let sliding = rho > shape2;
-            let scale = if sliding { shape / rho.sqrt() } else { 1.0 };
+            // g/|q|, below 1 where the element slides (+∞ in unused lanes: they stick), so
+            // that the factor is one minimum.
+            let root = shape / rho.sqrt();
+            let sliding = root < 1.0;
+            let scale = if sliding { root } else { 1.0 };
             qx *= scale;
             qy *= scale;
             px[l] = qx;
