@@ -284,8 +284,8 @@ struct Sums<T> {
 pub(crate) trait MarchTangent<T>: Sized {
     /// The derivatives of the per-lane increments: the px step, and py's `c0 − c1 (i − 1)`.
     fn new(step_x: &[T; LANES], c0: &[T; LANES], c1: &[T; LANES]) -> Self;
-    /// One element at centre `fi` (1-based) of every lane.
-    fn element(&mut self, fi: f64, element: &Element);
+    /// The next element of every lane (centres 1, 2, … in turn).
+    fn element(&mut self, element: &Element);
     /// Lane l's sums `(Σ px, Σ py, Σ x py)` with their values.
     fn sums(&self, l: usize, values: [f64; 3]) -> [T; 3];
 }
@@ -310,7 +310,7 @@ impl MarchTangent<f64> for NoTangent {
         Self
     }
     #[inline(always)]
-    fn element(&mut self, _: f64, _: &Element) {}
+    fn element(&mut self, _: &Element) {}
     #[inline(always)]
     fn sums(&self, _: usize, values: [f64; 3]) -> [f64; 3] {
         values
@@ -320,7 +320,8 @@ impl MarchTangent<f64> for NoTangent {
 /// Derivatives with respect to N inputs, one row of lanes per input.
 pub(crate) struct LaneTangent<const N: usize> {
     step_x: [[f64; LANES]; N],
-    c0: [[f64; LANES]; N],
+    /// The py step's derivative at the next centre, c0 − c1 (i − 1), by running differences.
+    step_y: [[f64; LANES]; N],
     c1: [[f64; LANES]; N],
     px: [[f64; LANES]; N],
     py: [[f64; LANES]; N],
@@ -343,7 +344,7 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
         let zero = [[0.0; LANES]; N];
         Self {
             step_x,
-            c0,
+            step_y: c0,
             c1,
             px,
             py,
@@ -354,11 +355,12 @@ impl<const N: usize> MarchTangent<Dual<N>> for LaneTangent<N> {
     }
 
     #[inline(always)]
-    fn element(&mut self, fi: f64, e: &Element) {
+    fn element(&mut self, e: &Element) {
         for k in 0..N {
             for l in 0..LANES {
                 let dqx = self.px[k][l] - self.step_x[k][l];
-                let dqy = self.py[k][l] - (self.c0[k][l] - self.c1[k][l] * (fi - 1.0));
+                let dqy = self.py[k][l] - self.step_y[k][l];
+                self.step_y[k][l] -= self.c1[k][l];
                 let dot = e.qx[l] * dqx + e.qy[l] * dqy;
                 let dx = e.scale[l] * dqx - e.slide_x[l] * dot;
                 let dy = e.scale[l] * dqy - e.slide_y[l] * dot;
@@ -393,27 +395,23 @@ fn march<T: Real>(
     bound: TractionBound,
 ) -> Sums<T> {
     let zero = T::constant(0.0);
-    // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); bound coefficient.
+    // Per lane: px step (constant), py step at centre i: c0 − c1 (i − 1); the bound
+    // coefficient gb (g = gb · shape) as 1/gb² (0 in unused lanes): the saturation test and
+    // factor by ρ = |q|²/gb², and the tangent's (s/g²) q', by products, not divisions.
     let mut step_t = [zero; LANES];
     let mut c0_t = [zero; LANES];
     let mut c1_t = [zero; LANES];
-    let mut gb = [0.0; LANES];
-    // 1/gb² (0 in unused lanes): the tangent's (s/g²) q' by a product, not a division.
     let mut gb_inv2 = [0.0; LANES];
     for l in 0..LANES {
         let (dx, half, y) = (s.dx[l], s.half_length[l], s.y[l]);
         step_t[l] = (kx - ks * y) * dx;
         c0_t[l] = (ky + ks * half) * dx;
         c1_t[l] = ks * dx * dx;
-        gb[l] = match bound {
+        let gb = match bound {
             TractionBound::Parabolic => bound_scale * dx * dx,
             TractionBound::Elliptic => bound_scale * dx,
         };
-        gb_inv2[l] = if gb[l] > 0.0 {
-            1.0 / (gb[l] * gb[l])
-        } else {
-            0.0
-        };
+        gb_inv2[l] = if gb > 0.0 { 1.0 / (gb * gb) } else { 0.0 };
     }
     let mut tangent = T::March::new(&step_t, &c0_t, &c1_t);
     let (step_x, c0, c1) = (step_t.map(T::value), c0_t.map(T::value), c1_t.map(T::value));
@@ -421,6 +419,11 @@ fn march<T: Real>(
     // first full step then lands on the exact traction at the first centre.
     let mut px: [f64; LANES] = std::array::from_fn(|l| 0.5 * step_x[l]);
     let mut py: [f64; LANES] = std::array::from_fn(|l| 0.5 * c0[l] + 0.125 * c1[l]);
+    // The py step at the current centre, c0 − c1 (i − 1), by running differences.
+    let mut step_y = c0;
+    // Σ px, Σ py = S_n and T = Σ_i S_i (S_i = Σ_{k≤i} py_k): the moment's
+    // Σ x_c py = a(y) S_n − dx Σ (i − ½) py = dx T − (a(y) + dx/2) S_n after the march
+    // (x_c = a(y) − (i − ½) dx, Σ i py_i = (n + 1) S_n − T): an addition per element.
     let mut sums = Sums {
         px: [0.0; LANES],
         py: [0.0; LANES],
@@ -437,27 +440,32 @@ fn march<T: Real>(
     let n = nx as f64;
     for i in 1..=nx {
         let fi = i as f64;
+        let w = fi - 0.5;
         // (a(y)² − x_c²) / dx² at centre i, the same for every strip.
-        let t = (fi - 0.5) * (n - fi + 0.5);
+        let t = w * (n - w);
         let (shape, shape_inv2) = match bound {
             TractionBound::Parabolic => (t, 1.0 / (t * t)),
             TractionBound::Elliptic => (t.sqrt(), 1.0 / t),
         };
         for l in 0..LANES {
             let mut qx = px[l] - step_x[l];
-            let mut qy = py[l] - (c0[l] - c1[l] * (fi - 1.0));
-            let g = gb[l] * shape;
+            let mut qy = py[l] - step_y[l];
+            step_y[l] -= c1[l];
+            // |q|² / g² = ρ / shape² with ρ = |q|²/gb² (0 in unused lanes).
             let r2 = qx * qx + qy * qy;
-            let sliding = r2 > g * g;
-            let scale = if sliding { g / r2.sqrt() } else { 1.0 };
+            let rho = r2 * gb_inv2[l];
+            // g/|q|, below 1 where the element slides (+∞ in unused lanes: they stick), so
+            // that the factor is one minimum.
+            let root = shape / rho.sqrt();
+            let sliding = root < 1.0;
+            let scale = if sliding { root } else { 1.0 };
             qx *= scale;
             qy *= scale;
             px[l] = qx;
             py[l] = qy;
-            let xc = s.half_length[l] - (fi - 0.5) * s.dx[l];
             sums.px[l] += qx;
             sums.py[l] += qy;
-            sums.xpy[l] += xc * qy;
+            sums.xpy[l] += sums.py[l];
             e.qx[l] = qx;
             e.qy[l] = qy;
             e.scale[l] = scale;
@@ -469,9 +477,12 @@ fn march<T: Real>(
             };
             e.slide_x[l] = slide * qx;
             e.slide_y[l] = slide * qy;
-            e.xc[l] = xc;
+            e.xc[l] = s.half_length[l] - w * s.dx[l];
         }
-        tangent.element(fi, &e);
+        tangent.element(&e);
+    }
+    for l in 0..LANES {
+        sums.xpy[l] = s.dx[l] * sums.xpy[l] - (s.half_length[l] + 0.5 * s.dx[l]) * sums.py[l];
     }
     let mut out = Sums {
         px: [zero; LANES],
