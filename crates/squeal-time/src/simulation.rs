@@ -97,6 +97,11 @@ pub struct SolverStats {
     /// Most contact-law evaluations in one step (summed over the contacts).
     #[serde(default)]
     pub law_evaluations_per_step_max: usize,
+    /// Steps whose contact solve started from the periodic prediction (the force increment
+    /// and Newton matrix of the same phase one lag earlier, in a limit cycle) instead of the
+    /// quadratic extrapolation.
+    #[serde(default)]
+    pub periodic_starts: usize,
 }
 
 impl SolverStats {

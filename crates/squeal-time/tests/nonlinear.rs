@@ -214,6 +214,8 @@ fn default_tolerance_history_is_the_converged_discrete_solution() {
     let loose = run(&s, params(1e-6));
     let tight = run(&s, params(1e-12));
     assert!(loose.solver.jacobian_updates > 0, "{:?}", loose.solver);
+    // The limit cycle is predicted periodically (stepper/predictor.rs) for part of it.
+    assert!(loose.solver.periodic_starts > 0, "{:?}", loose.solver);
     let n0 = loose.contacts[0].normal_force_n;
     let mut worst: f64 = 0.0;
     for (a, b) in loose.samples.iter().zip(&tight.samples) {
@@ -223,9 +225,10 @@ fn default_tolerance_history_is_the_converged_discrete_solution() {
             worst = worst.max((ca.tangential[i] - cb.tangential[i]).abs());
         }
     }
-    // Measured: 2.3e-6 N₀ with this solve before the Broyden update and the contraction
-    // stopping test of issue 20 (not re-measured since; the test passes); 2.7e-5 N₀ with the
-    // former finite-difference Jacobian and linear predictor, and with the exact Jacobian and
-    // the linear predictor.
+    // Measured: 5.3e-5 N₀ with the periodic prediction of issue 20's sixth pass (2 738 of
+    // the 5 000 steps started from it), 7.1e-5 N₀ with the quadratic one alone (the solve
+    // of 220522c); 2.3e-6 N₀ with the solve before the Broyden update and the contraction
+    // stopping test of issue 20; 2.7e-5 N₀ with the former finite-difference Jacobian and
+    // linear predictor, and with the exact Jacobian and the linear predictor.
     assert!(worst <= 1e-4 * n0, "{} N0, {:?}", worst / n0, loose.solver);
 }

@@ -1,6 +1,8 @@
 //! The contact solve of one step: Newton iterations on the end-of-step contact force with
 //! backtracking on the scaled residual and refreshes of the contact Jacobian.
 
+#[cfg(doc)]
+use super::predictor::ForceHistory;
 use super::{MAX_REFRESHES, Prediction, Stepper};
 use crate::contact::TimeContact;
 use crate::dense::{Mat8, ND, add_mul, dot, invert};
@@ -20,8 +22,10 @@ struct Iterate {
 
 impl Stepper<'_> {
     /// Contact solve: the end-of-step force f of `f = F(Δu* + C_u f, Δv* + C_v f) − F₀` by
-    /// Newton iterations from the quadratic extrapolation of the last three forces
-    /// (`3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) on a smooth history), each step
+    /// Newton iterations from the prediction of [`ForceHistory::predict`] (the quadratic
+    /// extrapolation of the last three forces, `3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) on
+    /// a smooth history; in a limit cycle the increment of the same phase one lag earlier,
+    /// with the Newton matrix that step ended with), each step
     /// backtracked on the scaled residual (FASTSIM's slope jumps between adhesion and slip
     /// can make a full step overshoot), the Newton matrix refreshed from the actual contact
     /// Jacobian when an iteration contracts by less than 4 and otherwise corrected by
@@ -29,9 +33,11 @@ impl Stepper<'_> {
     /// iterations stopped when the error estimate of [`error_estimate`] is below tolerance.
     pub(super) fn solve_contacts(&mut self, pred: &Prediction, t: f64) -> Result<[f64; ND]> {
         let nd = self.nd;
-        let mut g = [0.0; ND];
-        for i in 0..nd {
-            g[i] = 3.0 * (self.f[i] - self.f_prev[i]) + self.f_prev2[i];
+        let mut g = self.history.predict();
+        if let Some(m) = self.history.lagged_matrices() {
+            self.newton = m.newton;
+            self.jacobian = m.jacobian;
+            self.stats.periodic_starts += 1;
         }
         let mut refreshes = 0;
         let mut jacobian_evaluations = 0;

@@ -20,7 +20,11 @@
 //! evaluations on case 0 of the built-in 18 m curve), with backtracking on the scaled
 //! residual (Nocedal & Wright, Numerical Optimization, 2nd ed., Sect. 3.1, sufficient decrease
 //! with halving). Iterations start from the quadratic extrapolation of the last three forces
-//! (`3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) where the force is smooth) and stop when the
+//! (`3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) where the force is smooth) or, in a limit
+//! cycle, from the periodic prediction `f_n + [f(t_{n+1} − T) − f(t_n − T)]` with the
+//! Newton matrix of the step at the same phase one lag T earlier, whichever predicted the
+//! last steps better (`predictor.rs`: on case 0 of the built-in 18 m curve 8.1 → 4.4
+//! evaluations per step, Jacobian refreshes 25 370 → 1 131), and stop when the
 //! estimated error of the accepted force is below `tolerance` of the force scale (N₀ for
 //! forces, N₀ a for the spin moment): the Newton correction c, or, from the second
 //! iteration of a step on, `θ/(1 − θ) c` with the observed contraction θ = c / c_previous
@@ -42,6 +46,7 @@
 
 mod contact_solve;
 mod mode_bank;
+mod predictor;
 mod record;
 
 pub(crate) use record::Recorder;
@@ -55,6 +60,7 @@ use crate::simulation::{ContactSample, SolverStats, SteadyContact};
 use crate::time_domain::SimulationParams;
 use contact_solve::linearised_jacobian;
 use mode_bank::ModeBank;
+use predictor::{ForceHistory, Matrices};
 use rand::{Rng, SeedableRng};
 use squeal_loop::{CaseModel, StackedSelectors};
 
@@ -125,10 +131,10 @@ pub(crate) struct Stepper<'c> {
     h: f64,
     tolerance: f64,
     max_iterations: usize,
-    /// Dynamic contact force F − F₀ at the last three step ends.
+    /// Dynamic contact force F − F₀ at the last step end.
     f: [f64; ND],
-    f_prev: [f64; ND],
-    f_prev2: [f64; ND],
+    /// The accepted forces and matrices of the last steps, for the next step's start.
+    history: ForceHistory,
     /// The contacts at the last contact evaluation of the step.
     details: [ContactSample; 2],
     /// Rail displacement and velocity at the reference point, and the force on it.
@@ -163,7 +169,7 @@ impl<'c> Stepper<'c> {
             })
             .collect();
         let nd = 4 * contacts.len();
-        let scale = contacts
+        let scale: Vec<f64> = contacts
             .iter()
             .flat_map(|c| {
                 let a = c.semi_axis_a_m().unwrap_or(1e-3);
@@ -177,6 +183,7 @@ impl<'c> Stepper<'c> {
         let modes = perturbed_modes(case, params, h);
         let (cu, cv) = implicit_matrices(&modes, case.selectors(), rail.as_ref(), nd);
         let jacobian = linearised_jacobian(&contacts);
+        let history = ForceHistory::new(nd, &scale);
         let mut s = Self {
             contacts,
             sel: case.selectors(),
@@ -195,8 +202,7 @@ impl<'c> Stepper<'c> {
             tolerance: params.tolerance,
             max_iterations: params.max_iterations,
             f: [0.0; ND],
-            f_prev: [0.0; ND],
-            f_prev2: [0.0; ND],
+            history,
             details: [ContactSample::default(); 2],
             ur: [0.0; 6],
             vr: [0.0; 6],
@@ -207,8 +213,7 @@ impl<'c> Stepper<'c> {
         // The force of the start: zero displacement, the perturbed modal velocities.
         let vw = s.modes.contact_velocity(nd);
         (s.f, s.details) = s.contact_forces(&[0.0; ND], &vw, 0.0)?;
-        s.f_prev = s.f;
-        s.f_prev2 = s.f;
+        s.history.start(s.f);
         s.modal_pass(false);
         Ok(s)
     }
@@ -237,9 +242,12 @@ impl<'c> Stepper<'c> {
     /// end-of-step state, `x = x* + b f`, with the force on the rail `r = −Sᵀ f`.
     fn commit(&mut self, g: [f64; ND], pred: &Prediction) {
         let nd = self.nd;
-        self.f_prev2 = self.f_prev;
-        self.f_prev = self.f;
         self.f = g;
+        self.history.push(g);
+        self.history.keep_matrices(Matrices {
+            newton: self.newton,
+            jacobian: self.jacobian,
+        });
         self.modal_pass(true);
         for d in 0..6 {
             self.r[d] = -(0..nd).map(|i| self.sel[i][d] * self.f[i]).sum::<f64>();
