@@ -118,9 +118,9 @@ impl ForceHistory {
         &self.forces[(self.len - 1 - k) % CAP]
     }
 
-    /// DOF i of the force x steps before the last, x ≥ 1 fractional: cubic Lagrange
-    /// interpolation through the forces ⌊x⌋ − 1 … ⌊x⌋ + 2 steps back.
-    fn back_at(&self, x: f64, i: usize) -> f64 {
+    /// The force x steps before the last, x ≥ 1 fractional: cubic Lagrange interpolation
+    /// through the forces ⌊x⌋ − 1 … ⌊x⌋ + 2 steps back.
+    fn back_at(&self, x: f64) -> [f64; ND] {
         let k = x.floor();
         let u = x - k;
         let k = k as usize;
@@ -130,17 +130,17 @@ impl ForceHistory {
             -(u + 1.0) * u * (u - 2.0) / 2.0,
             (u + 1.0) * u * (u - 1.0) / 6.0,
         ];
-        w[0] * self.back(k - 1)[i]
-            + w[1] * self.back(k)[i]
-            + w[2] * self.back(k + 1)[i]
-            + w[3] * self.back(k + 2)[i]
-    }
-
-    /// The increment `f(t_m − T) − f(t_{m−1} − T)` of DOF i at lag T for the step ending at
-    /// m = n + 1 − j (j steps before the next one, j ≥ 0).
-    fn lagged_increment(&self, j: usize, lag: f64, i: usize) -> f64 {
-        let x = lag + j as f64;
-        self.back_at(x - 1.0, i) - self.back_at(x, i)
+        let p = [
+            self.back(k - 1),
+            self.back(k),
+            self.back(k + 1),
+            self.back(k + 2),
+        ];
+        let mut f = [0.0; ND];
+        for (i, fi) in f.iter_mut().enumerate() {
+            *fi = w[0] * p[0][i] + w[1] * p[1][i] + w[2] * p[2][i] + w[3] * p[3][i];
+        }
+        f
     }
 
     /// The matrices the step at the same phase one lag earlier ended with, when this step's
@@ -165,9 +165,11 @@ impl ForceHistory {
             self.quadratic[i] = 3.0 * (f[i] - f1[i]) + f2[i];
         }
         self.periodic = self.lag.map(|lag| {
+            // f(t_{n+1} − T) − f(t_n − T): T − 1 and T steps before the last.
+            let (a, b) = (self.back_at(lag - 1.0), self.back_at(lag));
             let mut g = [0.0; ND];
             for i in 0..nd {
-                g[i] = f[i] + self.lagged_increment(0, lag, i);
+                g[i] = f[i] + (a[i] - b[i]);
             }
             g
         });
@@ -214,9 +216,7 @@ impl ForceHistory {
         let newest = self.len - 1;
         for lag in MIN_LAG - 1..=MAX_LAG + 1 {
             let old = &self.increments[(newest - lag) % CAP];
-            let s: f64 = (0..self.nd)
-                .map(|i| (d[i] - old[i]) * (d[i] - old[i]))
-                .sum();
+            let s: f64 = (0..ND).map(|i| (d[i] - old[i]) * (d[i] - old[i])).sum();
             self.mismatch[lag] = LAG_MEMORY * self.mismatch[lag] + s;
         }
         if self.len < REFINE_WINDOW + MAX_LAG + 8 || !self.len.is_multiple_of(REFINE_EVERY) {
@@ -248,13 +248,17 @@ impl ForceHistory {
     /// step's increment and the interpolated increment `lag` steps before it.
     fn lagged_mismatch(&self, lag: f64) -> f64 {
         let mut sum = 0.0;
+        // The step ending j − 1 steps before the last: its increment against
+        // f(t − T) − f(t − h − T), the interpolated forces lag + j − 1 and lag + j back.
+        let mut later = self.back_at(lag);
         for j in 1..=REFINE_WINDOW {
-            // The step ending j − 1 steps back: its increment against the lagged one.
+            let earlier = self.back_at(lag + j as f64);
             let d = &self.increments[(self.len - j) % CAP];
-            for i in 0..self.nd {
-                let r = d[i] - self.lagged_increment(j, lag, i) * self.inv_scale[i];
+            for i in 0..ND {
+                let r = d[i] - (later[i] - earlier[i]) * self.inv_scale[i];
                 sum += r * r;
             }
+            later = earlier;
         }
         sum
     }
