@@ -225,8 +225,8 @@ fn default_tolerance_history_is_the_converged_discrete_solution() {
             worst = worst.max((ca.tangential[i] - cb.tangential[i]).abs());
         }
     }
-    // Measured: 5.3e-5 N₀ with the periodic prediction of issue 20's sixth pass (2 738 of
-    // the 5 000 steps started from it), 7.1e-5 N₀ with the quadratic one alone (the solve
+    // Measured: 5.3e-5 N₀ with the periodic predictions of issue 20's sixth pass (2 749 of
+    // the 5 000 steps started from one), 7.1e-5 N₀ with the quadratic one alone (the solve
     // of 220522c); 2.3e-6 N₀ with the solve before the Broyden update and the contraction
     // stopping test of issue 20; 2.7e-5 N₀ with the former finite-difference Jacobian and
     // linear predictor, and with the exact Jacobian and the linear predictor.

@@ -25,7 +25,8 @@ impl Stepper<'_> {
     /// Newton iterations from the prediction of [`ForceHistory::predict`] (the quadratic
     /// extrapolation of the last three forces, `3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) on
     /// a smooth history; in a limit cycle the increment of the same phase one lag earlier,
-    /// with the Newton matrix that step ended with), each step
+    /// or its extrapolation from two lags back, with the Newton matrix that step ended
+    /// with), each step
     /// backtracked on the scaled residual (FASTSIM's slope jumps between adhesion and slip
     /// can make a full step overshoot), the Newton matrix refreshed from the actual contact
     /// Jacobian when an iteration contracts by less than 4 and otherwise corrected by

@@ -21,10 +21,11 @@
 //! residual (Nocedal & Wright, Numerical Optimization, 2nd ed., Sect. 3.1, sufficient decrease
 //! with halving). Iterations start from the quadratic extrapolation of the last three forces
 //! (`3 f_n − 3 f_{n−1} + f_{n−2}`, error O(h³) where the force is smooth) or, in a limit
-//! cycle, from the periodic prediction `f_n + [f(t_{n+1} − T) − f(t_n − T)]` with the
-//! Newton matrix of the step at the same phase one lag T earlier, whichever predicted the
-//! last steps better (`predictor.rs`: on case 0 of the built-in 18 m curve 8.1 → 4.4
-//! evaluations per step, Jacobian refreshes 25 370 → 1 131), and stop when the
+//! cycle, from the periodic prediction `f_n + [f(t_{n+1} − T) − f(t_n − T)]` (or its
+//! linear extrapolation from two lags back) with the Newton matrix of the step at the same
+//! phase one lag T earlier, whichever predicted the last steps best (`predictor.rs`: on
+//! case 0 of the built-in 18 m curve 8.1 → 4.2 evaluations per step, Jacobian refreshes
+//! 25 370 → 1 118), and stop when the
 //! estimated error of the accepted force is below `tolerance` of the force scale (N₀ for
 //! forces, N₀ a for the spin moment): the Newton correction c, or, from the second
 //! iteration of a step on, `θ/(1 − θ) c` with the observed contraction θ = c / c_previous

@@ -1,7 +1,7 @@
 //! The start of each step's contact solve: the end-of-step force predicted from the accepted
 //! forces of the earlier steps, and the Newton matrix to start with.
 //!
-//! Two predictions of the force are formed every step:
+//! Three predictions of the force are formed every step:
 //! - the quadratic extrapolation of the last three forces `3 f_n − 3 f_{n−1} + f_{n−2}`
 //!   (error O(h³) where the force is smooth: about (ωh)³ of the amplitude of a tone at ω);
 //! - the periodic one, `f_n + [f(t_{n+1} − T) − f(t_n − T)]`: the force increment of the same
@@ -17,16 +17,21 @@
 //!   where the interpolation is nearly exact, and that is the lag taken. A stick–slip limit
 //!   cycle has a kink in the force (an element of FASTSIM's grid changing between adhesion
 //!   and slip) at the same phase every period: the quadratic extrapolation overshoots there
-//!   by some 3e-2 of N₀, the periodic prediction repeats the kink.
+//!   by some 3e-2 of N₀, the periodic prediction repeats the kink;
+//! - the extrapolated periodic one, `f_n + 2 D(T) − D(2T)` with `D(τ) = f(t_{n+1} − τ) −
+//!   f(t_n − τ)`: the same-phase increment extrapolated linearly from two lags back, i.e. the
+//!   periodic prediction corrected by its own error one lag earlier (the cycle's slow drift,
+//!   and the kink's position moving by a fraction of a step from lag to lag, change the
+//!   increments of one phase smoothly); where the ring holds two lags.
 //!
-//! The prediction used is the one whose error on the last steps was smaller (an exponential
+//! The prediction used is the one whose error on the last steps was least (an exponential
 //! average of the error of each against the accepted force, in the solve's scaled max norm),
-//! the quadratic one until the history holds a lag and its periodic prediction has been
+//! the quadratic one until the history holds a lag and a periodic prediction has been
 //! scored: in the growth phase of an instability the periodic prediction lags the growth and
 //! the quadratic one is kept. The choice is made from accepted forces only, so the same
 //! history gives the same prediction (determinism).
 //!
-//! While the periodic prediction is used, the step also starts from the Newton matrix (and
+//! While a periodic prediction is used, the step also starts from the Newton matrix (and
 //! the Jacobian blocks) that the step at the same phase one lag earlier ended with, the
 //! nearest whole step to it: a stick–slip cycle changes the slope of the law within a few
 //! steps at the same phases every period, and the matrix kept from the previous step fits
@@ -73,16 +78,18 @@ pub(super) struct ForceHistory {
     mismatch: [f64; MAX_LAG + 2],
     /// The refined lag, steps.
     lag: Option<f64>,
-    /// This step's predictions: quadratic, periodic (if a lag is known).
+    /// This step's predictions: quadratic, periodic and extrapolated periodic (if a lag is
+    /// known, and for the last if the ring holds two lags).
     quadratic: [f64; ND],
     periodic: Option<[f64; ND]>,
+    extrapolated: Option<[f64; ND]>,
     /// The Newton matrix and Jacobian blocks each step ended with, same ring.
     matrices: Vec<Matrices>,
-    /// Whether this step's prediction is the periodic one.
+    /// Whether this step's prediction is a periodic one.
     periodic_used: bool,
-    /// Average error of each prediction (quadratic, periodic); the periodic one's is None
-    /// until scored.
-    score: [Option<f64>; 2],
+    /// Average error of each prediction (quadratic, periodic, extrapolated); None until
+    /// scored.
+    score: [Option<f64>; 3],
 }
 
 impl ForceHistory {
@@ -102,7 +109,8 @@ impl ForceHistory {
             lag: None,
             quadratic: [0.0; ND],
             periodic: None,
-            score: [None, None],
+            extrapolated: None,
+            score: [None, None, None],
             matrices: vec![Matrices::default(); CAP],
             periodic_used: false,
         }
@@ -144,7 +152,7 @@ impl ForceHistory {
     }
 
     /// The matrices the step at the same phase one lag earlier ended with, when this step's
-    /// prediction ([`Self::predict`]) is the periodic one.
+    /// prediction ([`Self::predict`]) is a periodic one.
     pub(super) fn lagged_matrices(&self) -> Option<&Matrices> {
         let lag = self.lag.filter(|_| self.periodic_used)?;
         // The step ending at t_{n+1} − T is T − 1 steps before the last.
@@ -164,19 +172,36 @@ impl ForceHistory {
         for i in 0..nd {
             self.quadratic[i] = 3.0 * (f[i] - f1[i]) + f2[i];
         }
-        self.periodic = self.lag.map(|lag| {
+        self.periodic = None;
+        self.extrapolated = None;
+        if let Some(lag) = self.lag {
             // f(t_{n+1} − T) − f(t_n − T): T − 1 and T steps before the last.
             let (a, b) = (self.back_at(lag - 1.0), self.back_at(lag));
             let mut g = [0.0; ND];
             for i in 0..nd {
                 g[i] = f[i] + (a[i] - b[i]);
             }
-            g
-        });
-        let chosen = match (self.periodic, self.score) {
-            (Some(p), [Some(q), Some(s)]) if s < q => Some(p),
-            _ => None,
-        };
+            self.periodic = Some(g);
+            // The same increment two lags back, where the ring holds it.
+            if 2.0 * lag + 3.0 < CAP as f64 && (self.len as f64) > 2.0 * lag + 4.0 {
+                let (a2, b2) = (self.back_at(2.0 * lag - 1.0), self.back_at(2.0 * lag));
+                let mut e = [0.0; ND];
+                for i in 0..nd {
+                    e[i] = f[i] + 2.0 * (a[i] - b[i]) - (a2[i] - b2[i]);
+                }
+                self.extrapolated = Some(e);
+            }
+        }
+        // The prediction of least average error, the quadratic one on ties.
+        let mut best = (self.score[0], None);
+        for (k, p) in [(1, self.periodic), (2, self.extrapolated)] {
+            if let (Some(p), Some(s)) = (p, self.score[k])
+                && best.0.is_some_and(|b| s < b)
+            {
+                best = (Some(s), Some(p));
+            }
+        }
+        let chosen = best.1;
         self.periodic_used = chosen.is_some();
         chosen.unwrap_or(self.quadratic)
     }
@@ -195,6 +220,9 @@ impl ForceHistory {
         self.score[0] = Some(average(self.score[0], error(&self.quadratic)));
         if let Some(p) = self.periodic {
             self.score[1] = Some(average(self.score[1], error(&p)));
+        }
+        if let Some(p) = self.extrapolated {
+            self.score[2] = Some(average(self.score[2], error(&p)));
         }
         let last = *self.back(0);
         let mut d = [0.0; ND];
