@@ -11,7 +11,7 @@ use crate::plots;
 use crate::result_set::{ResultSet, StreamedCsv};
 use crate::scenario_source::Source;
 use anyhow::{Context, Result};
-use squeal_loop::scenario::Drawn;
+use squeal_loop::scenario::{Drawn, Scenario};
 use squeal_loop::{CaseAnalysis, CaseInput, CaseModel, Study, analyse};
 use squeal_time::{
     CaseLabel, CaseReport, CaseSummary, ContactModel, LinearTone, ModalWindow, RadiationParams,
@@ -20,6 +20,8 @@ use squeal_time::{
     write_spectra_csv,
 };
 use std::fmt::Write as _;
+use std::sync::OnceLock;
+use track_mobility::RailFit;
 
 /// How to simulate, beyond the scenario (whose seed draws the cases and the perturbation's
 /// signs). The defaults are those of `squeal simulate`. Serialised in the `shard.json` of
@@ -102,21 +104,46 @@ fn named_as_flag(e: TimeError, options: &Options) -> anyhow::Error {
 /// What every case of a run shares: the loop study, the time domain and the report's
 /// parameters.
 pub struct Setup<'a> {
-    /// The scenario's study (its cases' models).
-    pub study: Study<'a>,
+    scenario: &'a Scenario,
+    /// The study's rail fit, made first: the stepping needs it, not the table.
+    rail_fit: Option<RailFit>,
+    /// The scenario's study (its rail table), built when first asked for ([`Self::study`]).
+    study: OnceLock<Result<Study<'a>>>,
     /// The time integration.
     pub time_domain: TimeDomain,
     /// Band and radiation model of the reports.
     pub report_params: ReportParams,
 }
 
+impl<'a> Setup<'a> {
+    /// The scenario's study (its cases' models for the frequency domain), its rail table
+    /// built on the first call (on the calling thread's pool); [`Study::new`]'s.
+    pub fn study(&self) -> Result<&Study<'a>> {
+        self.study
+            .get_or_init(|| Ok(Study::with_rail_fit(self.scenario, self.rail_fit.clone())?))
+            .as_ref()
+            // The error is kept for a later call; each caller gets its text.
+            .map_err(|e| anyhow::anyhow!("{e:#}"))
+    }
+
+    /// The model of a case's drawn `input` for the stepping alone, without the study's
+    /// table ([`Study::model_on_fit`]).
+    fn model_on_fit<'m>(&'m self, input: &'m CaseInput) -> squeal_loop::Result<CaseModel<'m>> {
+        Study::model_on_fit(self.scenario, self.rail_fit.as_ref(), input)
+    }
+}
+
 /// Checks the nominal case and `options` (range errors name the flags) and prepares the
-/// time domain of `source`.
+/// time domain of `source`: the rail's fit, not its table (built when a case's
+/// frequency-domain analysis first needs it, [`Setup::study`]; its errors then).
 pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
     let scenario = &source.scenario;
     let f = scenario.file.frequency_hz;
-    let study = Study::new(scenario)?;
-    study.check_nominal()?;
+    let rail_fit = Study::fit_rail(scenario)?;
+    // The nominal check of `Study::check_nominal`: the model's set-up does not read the
+    // table.
+    let (nominal, _) = scenario.nominal()?;
+    Study::model_on_fit(scenario, rail_fit.as_ref(), &nominal)?;
     let params = SimulationParams {
         duration_s: options.duration_s,
         time_step_s: options.time_step_s,
@@ -131,8 +158,8 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
         seed: scenario.file.seed,
         ..SimulationParams::default()
     };
-    let time_domain =
-        TimeDomain::for_study(&study, params).map_err(|e| named_as_flag(e, options))?;
+    let time_domain = TimeDomain::for_study_fit(scenario, rail_fit.as_ref(), params)
+        .map_err(|e| named_as_flag(e, options))?;
     let report_params = ReportParams {
         band_hz: [f.min, f.max],
         radiation: RadiationParams {
@@ -148,7 +175,9 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
         .check()
         .map_err(|e| named_as_flag(e, options))?;
     Ok(Setup {
-        study,
+        scenario,
+        rail_fit,
+        study: OnceLock::new(),
         time_domain,
         report_params,
     })
@@ -208,7 +237,7 @@ fn case_input(source: &Source, case: Option<usize>) -> Result<(CaseInput, Vec<Dr
 /// The model of a case's drawn `input` (`label`: its folder, named in an error).
 fn case_model<'a>(setup: &'a Setup, input: &'a CaseInput, label: &str) -> Result<CaseModel<'a>> {
     setup
-        .study
+        .study()?
         .model(input)
         .with_context(|| format!("{label}: preparing the case"))
 }
@@ -354,9 +383,11 @@ struct Beside {
     history: StreamedCsv,
 }
 
-/// [`run_case`] and [`write_case`] in one, the same files: what does not need the end of
-/// the history is done on a second thread while the case is stepped (the frequency-domain
-/// analysis of its crossings; the linear phase's matrix pencils once the initial window is
+/// [`run_case`] and [`write_case`] in one, the same files: the stepping starts from the
+/// rail's fit ([`Setup::model_on_fit`]), and what does not need the end of the history is
+/// done on a second thread while the case is stepped (the rail table on the first case,
+/// then the frequency-domain analysis of its crossings; the linear phase's matrix pencils
+/// once the initial window is
 /// recorded; `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the
 /// rows are recorded), so that after the last step only the sound, the spectra and the
 /// figures remain, on all threads, beside the time history's landing. An error or a stop leaves the time history's temporary
@@ -371,13 +402,15 @@ pub fn simulate_and_write_case(
 ) -> Result<CaseSummary> {
     let (input, drawn) = case_input(source, case)?;
     let label = label(case);
-    let model = case_model(setup, &input, &label)?;
+    let model = setup
+        .model_on_fit(&input)
+        .with_context(|| format!("{label}: preparing the case"))?;
     let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
     let failed = std::sync::atomic::AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel();
     let (beside, simulation) = alongside(
         || {
-            let done = beside_the_stepping(source, setup, &model, history, rx);
+            let done = beside_the_stepping(source, setup, (&input, &label), &model, history, rx);
             failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
             done
         },
@@ -440,16 +473,29 @@ pub fn simulate_and_write_case(
     Ok(run.summary)
 }
 
-/// The work of [`simulate_and_write_case`] beside the stepping of `model`, fed by `rx`.
+/// The work of [`simulate_and_write_case`] beside the stepping of `model` (of the case
+/// `input`, labelled `label`), fed by `rx`.
 fn beside_the_stepping(
     source: &Source,
     setup: &Setup,
+    (input, label): (&CaseInput, &str),
     model: &CaseModel,
     mut history: StreamedCsv,
     rx: std::sync::mpsc::Receiver<Recorded>,
 ) -> Result<Beside> {
     let f = source.scenario.file.frequency_hz;
-    let analysis = analyse(model, f.min, f.max, &source.scenario.analysis)?;
+    // One thread for the rail table, the crossings and the pencils, so that the stepping
+    // keeps the other core (none of them depends on the number of threads).
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let analysis = one.install(|| -> Result<CaseAnalysis> {
+        let with_table = case_model(setup, input, label)?;
+        Ok(analyse(
+            &with_table,
+            f.min,
+            f.max,
+            &source.scenario.analysis,
+        )?)
+    })?;
     let names: Vec<&str> = model
         .active()
         .iter()
@@ -457,9 +503,6 @@ fn beside_the_stepping(
         .collect();
     history.write(&time_history_header(&names))?;
     let [f_lo, f_hi] = setup.report_params.band_hz;
-    // One thread for the pencils, so that the stepping keeps the other core (the tones do
-    // not depend on the number of threads).
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let mut linear_tones = None;
     let mut text = Vec::new();
     for recorded in rx {

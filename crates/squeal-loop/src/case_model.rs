@@ -106,7 +106,17 @@ pub struct CaseModel<'a> {
     linearised: Vec<LinearisedContact>,
     wheel: ContactModes,
     selectors: StackedSelectors,
-    rail: Option<ElasticRail<'a>>,
+    rail: Rail<'a>,
+}
+
+/// The rail of a [`CaseModel`].
+#[derive(Debug, Clone, Copy)]
+enum Rail<'a> {
+    Rigid,
+    Elastic(ElasticRail<'a>),
+    /// An elastic rail known by its rational fit alone ([`CaseModel::on_rail_fit`]): what the
+    /// time domain integrates, ready before the table.
+    FitOnly(&'a RailFit),
 }
 
 impl<'a> CaseModel<'a> {
@@ -116,6 +126,31 @@ impl<'a> CaseModel<'a> {
         input: &'a CaseInput,
         wheel: &'a WheelModel,
         rail: Option<ElasticRail<'a>>,
+        min_normal_force_n: f64,
+    ) -> Result<Self> {
+        let rail = rail.map_or(Rail::Rigid, Rail::Elastic);
+        Self::with_rail(input, wheel, rail, min_normal_force_n)
+    }
+
+    /// [`new`](Self::new) with the rail as the time domain sees it: its rational fit (`None`:
+    /// a rigid rail), without the table. Everything but the rail's mobility on the frequency
+    /// axis is [`new`](Self::new)'s, bit for bit (the table is not read in the set-up), so
+    /// that a simulation can start before the table is built; [`Self::mobility`] and what
+    /// uses it (the crossings) are an error on such a model.
+    pub fn on_rail_fit(
+        input: &'a CaseInput,
+        wheel: &'a WheelModel,
+        fit: Option<&'a RailFit>,
+        min_normal_force_n: f64,
+    ) -> Result<Self> {
+        let rail = fit.map_or(Rail::Rigid, Rail::FitOnly);
+        Self::with_rail(input, wheel, rail, min_normal_force_n)
+    }
+
+    fn with_rail(
+        input: &'a CaseInput,
+        wheel: &'a WheelModel,
+        rail: Rail<'a>,
         min_normal_force_n: f64,
     ) -> Result<Self> {
         let mut active = Vec::new();
@@ -244,10 +279,18 @@ impl<'a> CaseModel<'a> {
 
     /// The rail's mobility at the contacts, none on a rigid rail.
     fn rail_part(&self, omega: f64) -> Result<Option<ContactMatrix>> {
-        let Some(rail) = &self.rail else {
-            return Ok(None);
+        let table = match self.rail {
+            Rail::Rigid => return Ok(None),
+            Rail::Elastic(rail) => rail.table,
+            Rail::FitOnly(_) => {
+                return Err(crate::error::invalid(
+                    "track",
+                    "the case's model was made from the rail's fit alone (for the time \
+                     domain): no rail table for the mobility on the frequency axis",
+                ));
+            }
         };
-        let y0 = rail.table.eval(omega)?;
+        let y0 = table.eval(omega)?;
         Ok(Some(congruence(&self.selectors, &y0, &self.selectors)))
     }
 
@@ -323,13 +366,17 @@ impl<'a> CaseModel<'a> {
         self.wheel
             .mobility_at(s, &mut y)
             .map_err(crate::error::wheel_error("wheel.modal_model"))?;
-        if let Some(rail) = &self.rail {
-            let fit = rail.fit.ok_or_else(|| {
+        let fit = match self.rail {
+            Rail::Rigid => None,
+            Rail::Elastic(rail) => Some(rail.fit.ok_or_else(|| {
                 crate::error::invalid(
                     "track",
                     "a drawn track has no rational fit: no closed-loop poles off the frequency axis",
                 )
-            })?;
+            })?),
+            Rail::FitOnly(fit) => Some(fit),
+        };
+        if let Some(fit) = fit {
             let yr = congruence(&self.selectors, &fit.mobility_at(s), &self.selectors);
             for (row, r) in y.iter_mut().zip(&yr) {
                 for (v, w) in row.iter_mut().zip(r) {
@@ -352,11 +399,14 @@ impl<'a> CaseModel<'a> {
     /// Whether the open loop continues off the frequency axis ([`Self::open_loop_at`]): on a
     /// rigid rail or through the rail's rational fit; not for a drawn track.
     pub fn continues_off_axis(&self) -> bool {
-        self.rail.is_none_or(|r| r.fit.is_some())
+        match self.rail {
+            Rail::Elastic(r) => r.fit.is_some(),
+            Rail::Rigid | Rail::FitOnly(_) => true,
+        }
     }
 
     /// Whether the rail is rigid.
     pub fn rigid_rail(&self) -> bool {
-        self.rail.is_none()
+        matches!(self.rail, Rail::Rigid)
     }
 }

@@ -76,29 +76,44 @@ impl<'s> Study<'s> {
     /// once, on two threads when there are).
     pub fn new(scenario: &'s Scenario) -> Result<Self> {
         let f = scenario.file.frequency_hz;
-        let fit = || -> Result<Option<RailFit>> {
-            if scenario.track_is_drawn() {
-                return Ok(None);
-            }
-            // The band and settings of the time domain's rail (`squeal-time`), so that a
-            // closed-loop pole is the pole of the system `squeal simulate --linear`
-            // integrates.
-            let track = scenario.track.build()?;
-            Ok(RailFit::for_track(
-                &track,
-                f.min,
-                f.max,
-                &RailFitParams::default(),
-            )?)
-        };
         let (table, fit) = rayon::join(
             || rail_table(&scenario.track, f, &TableParams::default()),
-            fit,
+            || Self::fit_rail(scenario),
         );
         Ok(Self {
             scenario,
             rail: table?,
             fit: fit?,
+        })
+    }
+
+    /// The rail's rational fit of [`new`](Self::new) alone (none for a rigid or a drawn
+    /// track): what a time-domain simulation needs of the rail, so that it can start before
+    /// the table ([`Self::model_on_fit`], then [`Self::with_rail_fit`] for the rest).
+    pub fn fit_rail(scenario: &Scenario) -> Result<Option<RailFit>> {
+        if scenario.track_is_drawn() {
+            return Ok(None);
+        }
+        let f = scenario.file.frequency_hz;
+        // The band and settings of the time domain's rail (`squeal-time`), so that a
+        // closed-loop pole is the pole of the system `squeal simulate --linear` integrates.
+        let track = scenario.track.build()?;
+        Ok(RailFit::for_track(
+            &track,
+            f.min,
+            f.max,
+            &RailFitParams::default(),
+        )?)
+    }
+
+    /// [`new`](Self::new) with the fit already made (`fit`: [`Self::fit_rail`]'s): builds
+    /// the shared rail table alone. The same study as [`new`](Self::new)'s.
+    pub fn with_rail_fit(scenario: &'s Scenario, fit: Option<RailFit>) -> Result<Self> {
+        let f = scenario.file.frequency_hz;
+        Ok(Self {
+            scenario,
+            rail: rail_table(&scenario.track, f, &TableParams::default())?,
+            fit,
         })
     }
 
@@ -134,6 +149,29 @@ impl<'s> Study<'s> {
                 fit: self.fit.as_ref(),
             }),
             self.scenario.analysis.min_normal_force_n,
+        )
+    }
+
+    /// The model of a resolved case of `scenario` for the time domain, before the study's
+    /// table exists: [`CaseModel::on_rail_fit`] with `fit` ([`Self::fit_rail`]'s), the
+    /// case's own wheel as in [`Self::model`]. A drawn track (whose cases have their own
+    /// tables, and no fit) is refused.
+    pub fn model_on_fit<'a>(
+        scenario: &'a Scenario,
+        fit: Option<&'a RailFit>,
+        input: &'a CaseInput,
+    ) -> Result<CaseModel<'a>> {
+        if input.rail.is_some() || scenario.track_is_drawn() {
+            return Err(invalid(
+                "track",
+                "a drawn track: each case has its own rail table, and no rational fit",
+            ));
+        }
+        CaseModel::on_rail_fit(
+            input,
+            input.wheel.as_ref().unwrap_or(&scenario.wheel),
+            fit,
+            scenario.analysis.min_normal_force_n,
         )
     }
 

@@ -100,10 +100,19 @@ impl TimeDomain {
     /// the rail again when it was made with the same settings (the study fits with the
     /// defaults, over the same band), which saves a tenth of a short simulation.
     pub fn for_study(study: &Study, params: SimulationParams) -> Result<Self> {
-        let fit = study
-            .rail_fit()
-            .filter(|_| params.rail == RailFitParams::default());
-        Self::with_fit(study.scenario(), params, fit)
+        Self::for_study_fit(study.scenario(), study.rail_fit(), params)
+    }
+
+    /// [`for_study`](Self::for_study) before the study's rail table exists: `fit` is the
+    /// study's rail fit ([`Study::fit_rail`] of `scenario`), taken under the same condition.
+    /// With [`Study::model_on_fit`], a case can be simulated while the table is built.
+    pub fn for_study_fit(
+        scenario: &Scenario,
+        fit: Option<&RailFit>,
+        params: SimulationParams,
+    ) -> Result<Self> {
+        let fit = fit.filter(|_| params.rail == RailFitParams::default());
+        Self::with_fit(scenario, params, fit)
     }
 
     fn with_fit(
