@@ -42,6 +42,14 @@ pub struct Staged {
 /// [`write_drawn`].
 pub struct Drawn(Vec<(String, Vec<u8>)>);
 
+impl Drawn {
+    /// Its files (name in the set, bytes), in the order [`write_drawn`] writes them: for
+    /// [`ResultSet::write_all`] with other files.
+    pub fn into_files(self) -> Vec<(String, Vec<u8>)> {
+        self.0
+    }
+}
+
 impl Staged {
     /// Stages `rel` (both [`FORMATS`]) in `set`.
     fn new(set: &mut ResultSet, rel: &str) -> Result<Self> {
@@ -420,12 +428,13 @@ pub fn wheel_fe(
 /// the spectrograms of the axial and radial wheel velocity at point 0 (the paper's Fig. 2).
 /// The files go into the folder `label` of the set.
 pub fn simulation(set: &mut ResultSet, label: &str, sim: &Simulation) -> Result<Vec<String>> {
-    let drawn = SimulationFigures::stage(set, label)?.draw(sim)?;
-    let mut written = Vec::new();
-    for figure in drawn {
-        written.extend(write_drawn(set, figure)?);
-    }
-    Ok(written)
+    let files: Vec<(String, Vec<u8>)> = SimulationFigures::stage(set, label)?
+        .draw(sim)?
+        .into_iter()
+        .flat_map(Drawn::into_files)
+        .collect();
+    set.write_all(&files)?;
+    Ok(files.into_iter().map(|(name, _)| name).collect())
 }
 
 /// The figures of a simulated case ([`simulation`]) staged, to be drawn without the set (on

@@ -133,12 +133,37 @@ impl ResultSet {
     /// file, and lists it in the manifest.
     pub fn write(&mut self, rel: &str, bytes: &[u8]) -> Result<()> {
         let target = self.prepare(rel)?;
-        write_atomically(&target, bytes)?;
-        self.add_entry(FileEntry {
-            path: rel.to_owned(),
-            bytes: bytes.len() as u64,
-            sha256: sha256_hex(bytes),
+        let entry = land_bytes(&target, rel, bytes)?;
+        self.add_entry(entry);
+        Ok(())
+    }
+
+    /// [`write`](Self::write) of each of `files` (relative path, bytes), the same files
+    /// and entries, listed in the manifest in the order given; but every name is journalled
+    /// first and the files are then written, synced and renamed at once, each on a thread of
+    /// its own (a sync waits for the disk, some 4 ms a file here, not for a core; one after
+    /// the other the 10 small files of a simulated case took some 50 ms). On an error the
+    /// first failing file's is returned and only the files before it in `files` are listed;
+    /// any other that landed is in the journal, so the next run removes it.
+    pub fn write_all(&mut self, files: &[(String, Vec<u8>)]) -> Result<()> {
+        let targets = files
+            .iter()
+            .map(|(rel, _)| self.prepare(rel))
+            .collect::<Result<Vec<_>>>()?;
+        let landed: Vec<Result<FileEntry>> = std::thread::scope(|s| {
+            let writers: Vec<_> = targets
+                .iter()
+                .zip(files)
+                .map(|(target, (rel, bytes))| s.spawn(move || land_bytes(target, rel, bytes)))
+                .collect();
+            writers
+                .into_iter()
+                .map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+                .collect()
         });
+        for entry in landed {
+            self.add_entry(entry?);
+        }
         Ok(())
     }
 
@@ -186,14 +211,12 @@ impl ResultSet {
     /// Writes `value` as pretty JSON (with a final newline), refusing NaN and infinity with
     /// the JSON path of the offending number.
     pub fn write_json<T: Serialize + ?Sized>(&mut self, rel: &str, value: &T) -> Result<()> {
-        finite::check_json(value).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
-        let text = serde_json::to_string_pretty(value)? + "\n";
-        self.write(rel, text.as_bytes())
+        self.write(rel, json_text(rel, value)?.as_bytes())
     }
 
     /// Writes CSV text, refusing non-finite numbers with their row and column.
     pub fn write_csv(&mut self, rel: &str, text: &str) -> Result<()> {
-        finite::check_csv(text).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
+        check_csv(rel, text)?;
         self.write(rel, text.as_bytes())
     }
 
@@ -418,6 +441,30 @@ impl Drop for StreamedCsv {
     }
 }
 
+/// The text [`ResultSet::write_json`] writes to `rel` for `value`: pretty JSON with a final
+/// newline, NaN and infinity refused with the JSON path of the offending number.
+pub fn json_text<T: Serialize + ?Sized>(rel: &str, value: &T) -> Result<String> {
+    finite::check_json(value).map_err(|e| anyhow::anyhow!("{rel}: {e}"))?;
+    Ok(serde_json::to_string_pretty(value)? + "\n")
+}
+
+/// [`ResultSet::write_csv`]'s check of the CSV text of `rel`: no non-finite number (named
+/// by its row and column).
+pub fn check_csv(rel: &str, text: &str) -> Result<()> {
+    finite::check_csv(text).map_err(|e| anyhow::anyhow!("{rel}: {e}"))
+}
+
+/// `bytes` landed at `target` through a temporary file ([`write_atomically`]) and the
+/// manifest entry of `rel` for them.
+fn land_bytes(target: &Path, rel: &str, bytes: &[u8]) -> Result<FileEntry> {
+    write_atomically(target, bytes)?;
+    Ok(FileEntry {
+        path: rel.to_owned(),
+        bytes: bytes.len() as u64,
+        sha256: sha256_hex(bytes),
+    })
+}
+
 /// The journal of a set whose manifest is `manifest_name`.
 fn journal_name(manifest_name: &str) -> String {
     match manifest_name {
@@ -546,6 +593,59 @@ mod tests {
         );
         assert_eq!(files[1]["sha256"], sha256_hex(b"{}\n"));
         assert!(!d.join(JOURNAL).exists());
+    }
+
+    #[test]
+    fn files_written_at_once_are_those_written_one_by_one_in_the_same_order() {
+        let files: Vec<(String, Vec<u8>)> = (0..12)
+            .map(|i| {
+                (
+                    format!("case-{}/f{i}.csv", i % 3),
+                    format!("x\n{i}\n").into_bytes(),
+                )
+            })
+            .collect();
+        let (one, all) = (scratch("one-by-one"), scratch("at-once"));
+        let mut set = ResultSet::folder(&one, false, provenance()).unwrap();
+        for (rel, bytes) in &files {
+            set.write(rel, bytes).unwrap();
+        }
+        set.finish().unwrap();
+        let mut set = ResultSet::folder(&all, false, provenance()).unwrap();
+        set.write_all(&files).unwrap();
+        set.finish().unwrap();
+        assert_eq!(read_manifest(&all)["files"], read_manifest(&one)["files"]);
+        for (rel, bytes) in &files {
+            assert_eq!(&std::fs::read(all.join(rel)).unwrap(), bytes, "{rel}");
+            let tmp = temporary_name(&all.join(rel));
+            assert!(!tmp.exists(), "{}", tmp.display());
+        }
+    }
+
+    #[test]
+    fn a_file_that_fails_among_others_lists_only_those_before_it() {
+        // The second file's name is taken by a folder: its rename fails, the others land.
+        let d = scratch("one-fails");
+        let mut set = ResultSet::folder(&d, false, provenance()).unwrap();
+        std::fs::create_dir_all(d.join("b.csv/inside")).unwrap();
+        let files = [("a.csv", "1\n"), ("b.csv", "2\n"), ("c.csv", "3\n")]
+            .map(|(rel, text)| (rel.to_owned(), text.as_bytes().to_vec()));
+        let e = set.write_all(&files).unwrap_err();
+        assert!(format!("{e:#}").contains("b.csv"), "{e:#}");
+        assert_eq!(
+            set.files
+                .iter()
+                .map(|f| f.path.as_str())
+                .collect::<Vec<_>>(),
+            ["a.csv"]
+        );
+        drop(set); // the run ends on the error, without a manifest
+        assert!(d.join("c.csv").exists() && !d.join(".b.csv.squeal-tmp").exists());
+        // The next run removes what the journal lists, c.csv among them.
+        std::fs::remove_dir_all(d.join("b.csv")).unwrap();
+        let set = ResultSet::folder(&d, false, provenance()).unwrap();
+        assert!(!d.join("a.csv").exists() && !d.join("c.csv").exists());
+        set.finish().unwrap();
     }
 
     #[test]

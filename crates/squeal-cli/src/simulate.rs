@@ -8,7 +8,7 @@
 //! [`write_summary`] the files over all cases (`summary.json`, `cases.csv`).
 
 use crate::plots;
-use crate::result_set::{ResultSet, StreamedCsv};
+use crate::result_set::{ResultSet, StreamedCsv, check_csv, json_text};
 use crate::scenario_source::Source;
 use anyhow::{Context, Result};
 use squeal_loop::scenario::{Drawn, Scenario};
@@ -347,25 +347,30 @@ pub fn write_case(
     );
     let history = history?;
     set.write_csv(&format!("{label}/time_history.csv"), &history)?;
-    write_after_history(set, run, analysis?)?;
+    set.write_all(&files_after_history(run, analysis?)?)?;
     if figures {
         plots::simulation(set, label, &run.simulation)?;
     }
     Ok(())
 }
 
-/// The files of a case after `time_history.csv` but for the figures: the `analysis` files
-/// and `summary.json`.
-fn write_after_history(
-    set: &mut ResultSet,
+/// The files of a case after `time_history.csv` but for the figures, checked, as (name in
+/// the set, bytes) for [`ResultSet::write_all`]: the `analysis` files and `summary.json`.
+fn files_after_history(
     run: &CaseRun,
     analysis: Vec<(&'static str, String)>,
-) -> Result<()> {
+) -> Result<Vec<(String, Vec<u8>)>> {
     let label = &run.label;
+    let mut files = Vec::new();
     for (name, text) in analysis {
-        set.write_csv(&format!("{label}/{name}"), &text)?;
+        let rel = format!("{label}/{name}");
+        check_csv(&rel, &text)?;
+        files.push((rel, text.into_bytes()));
     }
-    set.write_json(&format!("{label}/summary.json"), &run.summary)
+    let rel = format!("{label}/summary.json");
+    let summary = json_text(&rel, &run.summary)?;
+    files.push((rel, summary.into_bytes()));
+    Ok(files)
 }
 
 /// What is recorded during a case's stepping, for the work beside it.
@@ -466,11 +471,24 @@ pub fn simulate_and_write_case(
     let mut analysis = spectra?;
     analysis.push(sound_file(params, &sound)?);
     let run = case_run(source, setup, case, &drawn, simulation, report, sound);
-    write_after_history(set, &run, analysis)?;
-    for figure in pictures?.into_iter().flatten() {
-        plots::write_drawn(set, figure)?;
-    }
-    Ok(run.summary)
+    // The small files and the figures' land at once (their syncs wait for the disk).
+    let mut files = files_after_history(&run, analysis)?;
+    files.extend(
+        pictures?
+            .into_iter()
+            .flatten()
+            .flat_map(plots::Drawn::into_files),
+    );
+    // The simulation's some 100 MB of histories are given back to the system beside the
+    // writes (their unmapping is some 10 ms of the tail).
+    let CaseRun {
+        simulation,
+        summary,
+        ..
+    } = run;
+    let ((), written) = alongside(move || drop(simulation), || set.write_all(&files));
+    written?;
+    Ok(summary)
 }
 
 /// The work of [`simulate_and_write_case`] beside the stepping of `model` (of the case
@@ -545,8 +563,13 @@ pub fn write_summary(
     summary: &SimulateSummary,
     rows: &[(CaseLabel, CaseReport)],
 ) -> Result<()> {
-    set.write_json("summary.json", summary)?;
-    set.write_csv("cases.csv", &cases_csv(rows))
+    let summary = json_text("summary.json", summary)?;
+    let cases = cases_csv(rows);
+    check_csv("cases.csv", &cases)?;
+    set.write_all(&[
+        ("summary.json".to_owned(), summary.into_bytes()),
+        ("cases.csv".to_owned(), cases.into_bytes()),
+    ])
 }
 
 /// `cases.csv`: one row per case, its winning tone, level, crossings and linear tones.
