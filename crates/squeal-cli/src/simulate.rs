@@ -381,11 +381,85 @@ enum Recorded {
 }
 
 /// What the work beside the stepping made: the frequency-domain analysis (the crossings),
-/// the linear phase's tones and `time_history.csv`, written but not landed.
+/// the linear phase's tones and, when it was given one, `time_history.csv`, written but not
+/// landed.
 struct Beside {
     analysis: CaseAnalysis,
-    linear_tones: Option<Vec<LinearTone>>,
-    history: StreamedCsv,
+    linear_tones: Vec<LinearTone>,
+    history: Option<StreamedCsv>,
+}
+
+/// [`run_case`] with the work of [`simulate_and_write_case`] beside the stepping but for the
+/// time history's file (the stepping from the rail's fit; the rail table, the crossings and
+/// the linear phase's pencils on a second thread): the same run (the Python package's
+/// `simulate`, whose files are written later by [`write_case`]).
+pub fn run_case_beside(
+    source: &Source,
+    setup: &Setup,
+    case: Option<usize>,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<CaseRun> {
+    let (input, drawn) = case_input(source, case)?;
+    let label = label(case);
+    let (simulation, beside) = step_beside(source, setup, (&input, &label), None, progress)?;
+    let (report, sound) = simulation.report_with_tones(
+        &beside.analysis.unstable,
+        &setup.report_params,
+        beside.linear_tones,
+    )?;
+    Ok(case_run(
+        source, setup, case, &drawn, simulation, report, sound,
+    ))
+}
+
+/// Steps the case `input` (labelled `label`) from the rail's fit while the work beside it
+/// ([`beside_the_stepping`]) runs on a second thread, streaming the rows to `history` if
+/// given. An error or a stop drops `history` (its temporary file removed).
+fn step_beside(
+    source: &Source,
+    setup: &Setup,
+    (input, label): (&CaseInput, &str),
+    history: Option<StreamedCsv>,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<(Simulation, Beside)> {
+    let model = setup
+        .model_on_fit(input)
+        .with_context(|| format!("{label}: preparing the case"))?;
+    let rows = history.is_some();
+    let failed = std::sync::atomic::AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel();
+    let (beside, simulation) = alongside(
+        || {
+            let done = beside_the_stepping(source, setup, (input, label), &model, history, rx);
+            failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
+            done
+        },
+        || {
+            // A failure beside stops the stepping (its error is the one reported).
+            let mut progress = |done, total| {
+                !failed.load(std::sync::atomic::Ordering::Relaxed) && progress(done, total)
+            };
+            let simulation = setup.time_domain.simulate_observed(
+                &model,
+                &mut progress,
+                &mut |chunk: RecordedChunk| {
+                    // A send fails only when the thread beside has stopped on an error.
+                    if let Some(w) = chunk.initial_window {
+                        let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
+                    }
+                    if rows {
+                        let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
+                    }
+                },
+            );
+            // The channel closed: the thread beside finishes what it was sent.
+            drop(tx);
+            simulation
+        },
+    );
+    let beside = beside?;
+    let simulation = simulation.with_context(|| format!("{label}: simulating"))?;
+    Ok((simulation, beside))
 }
 
 /// [`run_case`] and [`write_case`] in one, the same files: the stepping starts from the
@@ -407,44 +481,12 @@ pub fn simulate_and_write_case(
 ) -> Result<CaseSummary> {
     let (input, drawn) = case_input(source, case)?;
     let label = label(case);
-    let model = setup
-        .model_on_fit(&input)
-        .with_context(|| format!("{label}: preparing the case"))?;
     let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
-    let failed = std::sync::atomic::AtomicBool::new(false);
-    let (tx, rx) = std::sync::mpsc::channel();
-    let (beside, simulation) = alongside(
-        || {
-            let done = beside_the_stepping(source, setup, (&input, &label), &model, history, rx);
-            failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
-            done
-        },
-        || {
-            // A failure beside stops the stepping (its error is the one reported).
-            let mut progress = |done, total| {
-                !failed.load(std::sync::atomic::Ordering::Relaxed) && progress(done, total)
-            };
-            let simulation = setup.time_domain.simulate_observed(
-                &model,
-                &mut progress,
-                &mut |chunk: RecordedChunk| {
-                    // A send fails only when the thread beside has stopped on an error.
-                    if let Some(w) = chunk.initial_window {
-                        let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
-                    }
-                    let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
-                },
-            );
-            // The channel closed: the thread beside finishes what it was sent.
-            drop(tx);
-            simulation
-        },
-    );
-    let beside = beside?;
-    let simulation = simulation.with_context(|| format!("{label}: simulating"))?;
-    let linear_tones = beside
-        .linear_tones
-        .context("the initial window was not handed out by the simulation")?;
+    let (simulation, beside) =
+        step_beside(source, setup, (&input, &label), Some(history), progress)?;
+    let history = beside
+        .history
+        .context("time_history.csv was not streamed")?;
     let params = &setup.report_params;
     let staged = figures
         .then(|| plots::SimulationFigures::stage(set, &label))
@@ -453,10 +495,16 @@ pub fn simulate_and_write_case(
     // disk for 30 MB) on a thread of its own, and on the rayon pool the report (the sound's
     // modal spectra), the spectra and the figures.
     let (landed, (report, (spectra, pictures))) = alongside(
-        || set.land(beside.history),
+        || set.land(history),
         || {
             rayon::join(
-                || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
+                || {
+                    simulation.report_with_tones(
+                        &beside.analysis.unstable,
+                        params,
+                        beside.linear_tones,
+                    )
+                },
                 || {
                     rayon::join(
                         || spectra_files(&simulation, params),
@@ -479,8 +527,7 @@ pub fn simulate_and_write_case(
             .flatten()
             .flat_map(plots::Drawn::into_files),
     );
-    // The simulation's some 100 MB of histories are given back to the system beside the
-    // writes (their unmapping is some 10 ms of the tail).
+    // The simulation's some 100 MB of histories are freed beside the writes, not after.
     let CaseRun {
         simulation,
         summary,
@@ -491,14 +538,15 @@ pub fn simulate_and_write_case(
     Ok(summary)
 }
 
-/// The work of [`simulate_and_write_case`] beside the stepping of `model` (of the case
-/// `input`, labelled `label`), fed by `rx`.
+/// The work beside the stepping of `model` (of the case `input`, labelled `label`), fed by
+/// `rx`: the rail table (on the first case) and the crossings, the linear phase's pencils,
+/// and the rows of `history` if given.
 fn beside_the_stepping(
     source: &Source,
     setup: &Setup,
     (input, label): (&CaseInput, &str),
     model: &CaseModel,
-    mut history: StreamedCsv,
+    mut history: Option<StreamedCsv>,
     rx: std::sync::mpsc::Receiver<Recorded>,
 ) -> Result<Beside> {
     let f = source.scenario.file.frequency_hz;
@@ -519,7 +567,9 @@ fn beside_the_stepping(
         .iter()
         .map(|a| model.input().contacts[a.index].name.as_str())
         .collect();
-    history.write(&time_history_header(&names))?;
+    if let Some(h) = &mut history {
+        h.write(&time_history_header(&names))?;
+    }
     let [f_lo, f_hi] = setup.report_params.band_hz;
     let mut linear_tones = None;
     let mut text = Vec::new();
@@ -530,15 +580,18 @@ fn beside_the_stepping(
                 linear_tones = Some(one.install(|| w.linear_tones(modes, f_lo, f_hi)));
             }
             Recorded::Samples(samples) => {
-                text.clear();
-                push_time_history_rows(&mut text, &samples, names.len());
-                history.write(std::str::from_utf8(&text).context("time_history.csv")?)?;
+                if let Some(h) = &mut history {
+                    text.clear();
+                    push_time_history_rows(&mut text, &samples, names.len());
+                    h.write(std::str::from_utf8(&text).context("time_history.csv")?)?;
+                }
             }
         }
     }
     Ok(Beside {
         analysis,
-        linear_tones,
+        linear_tones: linear_tones
+            .context("the initial window was not handed out by the simulation")?,
         history,
     })
 }

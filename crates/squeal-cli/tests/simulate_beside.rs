@@ -1,6 +1,8 @@
-//! `squeal simulate`'s work beside the stepping (`simulate_and_write_case`) makes the files
-//! of the sequential path (`run_case` then `write_case`, the Python package's), byte for
-//! byte, whatever the number of threads.
+//! `squeal simulate`'s work beside the stepping (`simulate_and_write_case`, and
+//! `run_case_beside` then `write_case`, the Python package's: the stepping from the rail's
+//! fit, the rail table built beside it) makes the files of the sequential path (`run_case`
+//! then `write_case`, the stepping from the study's model with its table), byte for byte,
+//! whatever the number of threads.
 
 #[allow(dead_code)]
 mod common;
@@ -41,9 +43,16 @@ fn the_overlapped_case_writes_the_files_of_the_sequential_one_on_any_number_of_t
     // Case 0 of the built-in 18 m curve (473 modes, two contacts), 50 ms, with figures.
     let source = scenario_source::load(None, None, None).unwrap();
     let setup = simulate::setup(&source, &short()).unwrap();
-    let run = |dir: &Path, threads: Option<usize>| {
+    // `threads`: None for the sequential path (on 2 threads); `later`: the run beside the
+    // stepping, its files written after (the Python package's).
+    let run = |dir: &Path, threads: Option<usize>, later: bool| {
         let mut set = source.results(dir, false).unwrap();
         let write = |set: &mut ResultSet| match threads {
+            Some(_) if later => {
+                let run =
+                    simulate::run_case_beside(&source, &setup, Some(0), &mut |_, _| true).unwrap();
+                simulate::write_case(set, &setup.report_params, &run, true).unwrap();
+            }
             Some(_) => {
                 simulate::simulate_and_write_case(
                     set,
@@ -69,21 +78,28 @@ fn the_overlapped_case_writes_the_files_of_the_sequential_one_on_any_number_of_t
         set.finish().unwrap();
         contents(dir)
     };
-    let sequential = run(&temp("sequential"), None);
+    let sequential = run(&temp("sequential"), None, false);
     assert!(
         sequential
             .0
             .iter()
             .any(|(p, _)| p == "case-0/time_history.csv")
     );
-    for threads in [1, 3] {
-        let beside = run(&temp(&format!("beside-{threads}")), Some(threads));
+    for (threads, later) in [(1, false), (3, false), (1, true), (3, true)] {
+        let beside = run(
+            &temp(&format!("beside-{threads}-{later}")),
+            Some(threads),
+            later,
+        );
         assert_eq!(
             beside.0.iter().map(|(p, _)| p).collect::<Vec<_>>(),
             sequential.0.iter().map(|(p, _)| p).collect::<Vec<_>>()
         );
         for ((path, a), (_, b)) in beside.0.iter().zip(&sequential.0) {
-            assert!(a == b, "{path} differs on {threads} threads");
+            assert!(
+                a == b,
+                "{path} differs on {threads} threads (later: {later})"
+            );
         }
         assert_eq!(beside.1, sequential.1, "the manifests' file lists");
     }

@@ -16,7 +16,7 @@ use pyo3::types::{PyBytes, PyDict};
 use squeal_cli::flags;
 use squeal_cli::scenario_source::Source;
 use squeal_cli::simulate::{
-    CaseRun, Options, analysis_csv, run_case, setup, summary, write_case, write_summary,
+    CaseRun, Options, analysis_csv, run_case_beside, setup, summary, write_case, write_summary,
 };
 use squeal_time::{ReportParams, SimulateSummary};
 use std::path::PathBuf;
@@ -158,7 +158,9 @@ pub fn simulate(
         // Every step is counted; the simulation stops at its next report (within 1024
         // steps) once `keep_going` says so.
         let mut counted = 0;
-        run_case(&source, &prepared, case, &mut |done, _| {
+        // The overlapped run of `squeal simulate` (the table and the crossings beside the
+        // stepping); its files are written by `save`.
+        run_case_beside(&source, &prepared, case, &mut |done, _| {
             let mut go = true;
             for _ in counted..done {
                 go = keep_going();
