@@ -2,10 +2,15 @@
 //! `squeal simulate` computes and writes, callable without a command line (the Python
 //! package's `simulate` and `save`).
 //!
-//! [`setup`] checks the options and prepares the time domain; [`run_case`] simulates one
-//! case and reports it ([`CaseRun`]: the [`Simulation`] and the [`CaseSummary`] of
-//! `case-N/summary.json`); [`write_case`] puts the case's files into a [`ResultSet`] and
-//! [`write_summary`] the files over all cases (`summary.json`, `cases.csv`).
+//! [`setup`] checks the options and prepares the time domain (the rail's fit; the study's
+//! rail table is built when a case's crossings first need it, [`Setup::study`]);
+//! [`run_case`] simulates one case and reports it ([`CaseRun`]: the [`Simulation`] and the
+//! [`CaseSummary`] of `case-N/summary.json`); [`write_case`] puts the case's files into a
+//! [`ResultSet`] and [`write_summary`] the files over all cases (`summary.json`,
+//! `cases.csv`). [`simulate_and_write_case`] (`squeal simulate`) and [`run_case_beside`] (the
+//! Python package's `simulate`) are the same runs with the stepping started from the rail's
+//! fit and the table, the crossings, the linear phase and the time history's text made
+//! beside it.
 
 use crate::plots;
 use crate::result_set::{ResultSet, StreamedCsv, check_csv, json_text};
@@ -463,13 +468,14 @@ fn step_beside(
 }
 
 /// [`run_case`] and [`write_case`] in one, the same files: the stepping starts from the
-/// rail's fit ([`Setup::model_on_fit`]), and what does not need the end of the history is
-/// done on a second thread while the case is stepped (the rail table on the first case,
-/// then the frequency-domain analysis of its crossings; the linear phase's matrix pencils
-/// once the initial window is
-/// recorded; `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the
-/// rows are recorded), so that after the last step only the sound, the spectra and the
-/// figures remain, on all threads, beside the time history's landing. An error or a stop leaves the time history's temporary
+/// rail's fit (the case's model without the table, [`Study::model_on_fit`]), and what does
+/// not need the end of the history is done on a second thread while the case is stepped
+/// (the rail table on the first case, then the frequency-domain analysis of its crossings;
+/// the linear phase's matrix pencils once the initial window is recorded;
+/// `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the rows are
+/// recorded), so that after the last step only the sound, the spectra and the figures
+/// remain, on all threads, beside the time history's landing; the small files then land at
+/// once ([`ResultSet::write_all`]). An error or a stop leaves the time history's temporary
 /// file removed. Returns the case's summary.
 pub fn simulate_and_write_case(
     set: &mut ResultSet,
