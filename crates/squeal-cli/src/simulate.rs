@@ -2,16 +2,21 @@
 //! `squeal simulate` computes and writes, callable without a command line (the Python
 //! package's `simulate` and `save`).
 //!
-//! [`setup`] checks the options and prepares the time domain; [`run_case`] simulates one
-//! case and reports it ([`CaseRun`]: the [`Simulation`] and the [`CaseSummary`] of
-//! `case-N/summary.json`); [`write_case`] puts the case's files into a [`ResultSet`] and
-//! [`write_summary`] the files over all cases (`summary.json`, `cases.csv`).
+//! [`setup`] checks the options and prepares the time domain (the rail's fit; the study's
+//! rail table is built when a case's crossings first need it, [`Setup::study`]);
+//! [`run_case`] simulates one case and reports it ([`CaseRun`]: the [`Simulation`] and the
+//! [`CaseSummary`] of `case-N/summary.json`); [`write_case`] puts the case's files into a
+//! [`ResultSet`] and [`write_summary`] the files over all cases (`summary.json`,
+//! `cases.csv`). [`simulate_and_write_case`] (`squeal simulate`) and [`run_case_beside`] (the
+//! Python package's `simulate`) are the same runs with the stepping started from the rail's
+//! fit and the table, the crossings, the linear phase and the time history's text made
+//! beside it.
 
 use crate::plots;
-use crate::result_set::{ResultSet, StreamedCsv};
+use crate::result_set::{ResultSet, StreamedCsv, check_csv, json_text};
 use crate::scenario_source::Source;
 use anyhow::{Context, Result};
-use squeal_loop::scenario::Drawn;
+use squeal_loop::scenario::{Drawn, Scenario};
 use squeal_loop::{CaseAnalysis, CaseInput, CaseModel, Study, analyse};
 use squeal_time::{
     CaseLabel, CaseReport, CaseSummary, ContactModel, LinearTone, ModalWindow, RadiationParams,
@@ -20,6 +25,8 @@ use squeal_time::{
     write_spectra_csv,
 };
 use std::fmt::Write as _;
+use std::sync::OnceLock;
+use track_mobility::RailFit;
 
 /// How to simulate, beyond the scenario (whose seed draws the cases and the perturbation's
 /// signs). The defaults are those of `squeal simulate`. Serialised in the `shard.json` of
@@ -102,21 +109,46 @@ fn named_as_flag(e: TimeError, options: &Options) -> anyhow::Error {
 /// What every case of a run shares: the loop study, the time domain and the report's
 /// parameters.
 pub struct Setup<'a> {
-    /// The scenario's study (its cases' models).
-    pub study: Study<'a>,
+    scenario: &'a Scenario,
+    /// The study's rail fit, made first: the stepping needs it, not the table.
+    rail_fit: Option<RailFit>,
+    /// The scenario's study (its rail table), built when first asked for ([`Self::study`]).
+    study: OnceLock<Result<Study<'a>>>,
     /// The time integration.
     pub time_domain: TimeDomain,
     /// Band and radiation model of the reports.
     pub report_params: ReportParams,
 }
 
+impl<'a> Setup<'a> {
+    /// The scenario's study (its cases' models for the frequency domain), its rail table
+    /// built on the first call (on the calling thread's pool); [`Study::new`]'s.
+    pub fn study(&self) -> Result<&Study<'a>> {
+        self.study
+            .get_or_init(|| Ok(Study::with_rail_fit(self.scenario, self.rail_fit.clone())?))
+            .as_ref()
+            // The error is kept for a later call; each caller gets its text.
+            .map_err(|e| anyhow::anyhow!("{e:#}"))
+    }
+
+    /// The model of a case's drawn `input` for the stepping alone, without the study's
+    /// table ([`Study::model_on_fit`]).
+    fn model_on_fit<'m>(&'m self, input: &'m CaseInput) -> squeal_loop::Result<CaseModel<'m>> {
+        Study::model_on_fit(self.scenario, self.rail_fit.as_ref(), input)
+    }
+}
+
 /// Checks the nominal case and `options` (range errors name the flags) and prepares the
-/// time domain of `source`.
+/// time domain of `source`: the rail's fit, not its table (built when a case's
+/// frequency-domain analysis first needs it, [`Setup::study`]; its errors then).
 pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
     let scenario = &source.scenario;
     let f = scenario.file.frequency_hz;
-    let study = Study::new(scenario)?;
-    study.check_nominal()?;
+    let rail_fit = Study::fit_rail(scenario)?;
+    // The nominal check of `Study::check_nominal`: the model's set-up does not read the
+    // table.
+    let (nominal, _) = scenario.nominal()?;
+    Study::model_on_fit(scenario, rail_fit.as_ref(), &nominal)?;
     let params = SimulationParams {
         duration_s: options.duration_s,
         time_step_s: options.time_step_s,
@@ -131,8 +163,8 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
         seed: scenario.file.seed,
         ..SimulationParams::default()
     };
-    let time_domain =
-        TimeDomain::for_study(&study, params).map_err(|e| named_as_flag(e, options))?;
+    let time_domain = TimeDomain::for_study_fit(scenario, rail_fit.as_ref(), params)
+        .map_err(|e| named_as_flag(e, options))?;
     let report_params = ReportParams {
         band_hz: [f.min, f.max],
         radiation: RadiationParams {
@@ -148,7 +180,9 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
         .check()
         .map_err(|e| named_as_flag(e, options))?;
     Ok(Setup {
-        study,
+        scenario,
+        rail_fit,
+        study: OnceLock::new(),
         time_domain,
         report_params,
     })
@@ -208,7 +242,7 @@ fn case_input(source: &Source, case: Option<usize>) -> Result<(CaseInput, Vec<Dr
 /// The model of a case's drawn `input` (`label`: its folder, named in an error).
 fn case_model<'a>(setup: &'a Setup, input: &'a CaseInput, label: &str) -> Result<CaseModel<'a>> {
     setup
-        .study
+        .study()?
         .model(input)
         .with_context(|| format!("{label}: preparing the case"))
 }
@@ -318,25 +352,30 @@ pub fn write_case(
     );
     let history = history?;
     set.write_csv(&format!("{label}/time_history.csv"), &history)?;
-    write_after_history(set, run, analysis?)?;
+    set.write_all(&files_after_history(run, analysis?)?)?;
     if figures {
         plots::simulation(set, label, &run.simulation)?;
     }
     Ok(())
 }
 
-/// The files of a case after `time_history.csv` but for the figures: the `analysis` files
-/// and `summary.json`.
-fn write_after_history(
-    set: &mut ResultSet,
+/// The files of a case after `time_history.csv` but for the figures, checked, as (name in
+/// the set, bytes) for [`ResultSet::write_all`]: the `analysis` files and `summary.json`.
+fn files_after_history(
     run: &CaseRun,
     analysis: Vec<(&'static str, String)>,
-) -> Result<()> {
+) -> Result<Vec<(String, Vec<u8>)>> {
     let label = &run.label;
+    let mut files = Vec::new();
     for (name, text) in analysis {
-        set.write_csv(&format!("{label}/{name}"), &text)?;
+        let rel = format!("{label}/{name}");
+        check_csv(&rel, &text)?;
+        files.push((rel, text.into_bytes()));
     }
-    set.write_json(&format!("{label}/summary.json"), &run.summary)
+    let rel = format!("{label}/summary.json");
+    let summary = json_text(&rel, &run.summary)?;
+    files.push((rel, summary.into_bytes()));
+    Ok(files)
 }
 
 /// What is recorded during a case's stepping, for the work beside it.
@@ -347,37 +386,56 @@ enum Recorded {
 }
 
 /// What the work beside the stepping made: the frequency-domain analysis (the crossings),
-/// the linear phase's tones and `time_history.csv`, written but not landed.
+/// the linear phase's tones and, when it was given one, `time_history.csv`, written but not
+/// landed.
 struct Beside {
     analysis: CaseAnalysis,
-    linear_tones: Option<Vec<LinearTone>>,
-    history: StreamedCsv,
+    linear_tones: Vec<LinearTone>,
+    history: Option<StreamedCsv>,
 }
 
-/// [`run_case`] and [`write_case`] in one, the same files: what does not need the end of
-/// the history is done on a second thread while the case is stepped (the frequency-domain
-/// analysis of its crossings; the linear phase's matrix pencils once the initial window is
-/// recorded; `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the
-/// rows are recorded), so that after the last step only the sound, the spectra and the
-/// figures remain, on all threads, beside the time history's landing. An error or a stop leaves the time history's temporary
-/// file removed. Returns the case's summary.
-pub fn simulate_and_write_case(
-    set: &mut ResultSet,
+/// [`run_case`] with the work of [`simulate_and_write_case`] beside the stepping but for the
+/// time history's file (the stepping from the rail's fit; the rail table, the crossings and
+/// the linear phase's pencils on a second thread): the same run (the Python package's
+/// `simulate`, whose files are written later by [`write_case`]).
+pub fn run_case_beside(
     source: &Source,
     setup: &Setup,
     case: Option<usize>,
-    figures: bool,
     progress: &mut dyn FnMut(usize, usize) -> bool,
-) -> Result<CaseSummary> {
+) -> Result<CaseRun> {
     let (input, drawn) = case_input(source, case)?;
     let label = label(case);
-    let model = case_model(setup, &input, &label)?;
-    let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
+    let (simulation, beside) = step_beside(source, setup, (&input, &label), None, progress)?;
+    let (report, sound) = simulation.report_with_tones(
+        &beside.analysis.unstable,
+        &setup.report_params,
+        beside.linear_tones,
+    )?;
+    Ok(case_run(
+        source, setup, case, &drawn, simulation, report, sound,
+    ))
+}
+
+/// Steps the case `input` (labelled `label`) from the rail's fit while the work beside it
+/// ([`beside_the_stepping`]) runs on a second thread, streaming the rows to `history` if
+/// given. An error or a stop drops `history` (its temporary file removed).
+fn step_beside(
+    source: &Source,
+    setup: &Setup,
+    (input, label): (&CaseInput, &str),
+    history: Option<StreamedCsv>,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<(Simulation, Beside)> {
+    let model = setup
+        .model_on_fit(input)
+        .with_context(|| format!("{label}: preparing the case"))?;
+    let rows = history.is_some();
     let failed = std::sync::atomic::AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel();
     let (beside, simulation) = alongside(
         || {
-            let done = beside_the_stepping(source, setup, &model, history, rx);
+            let done = beside_the_stepping(source, setup, (input, label), &model, history, rx);
             failed.store(done.is_err(), std::sync::atomic::Ordering::Relaxed);
             done
         },
@@ -394,7 +452,9 @@ pub fn simulate_and_write_case(
                     if let Some(w) = chunk.initial_window {
                         let _ = tx.send(Recorded::InitialWindow(std::sync::Arc::clone(w)));
                     }
-                    let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
+                    if rows {
+                        let _ = tx.send(Recorded::Samples(chunk.samples.to_vec()));
+                    }
                 },
             );
             // The channel closed: the thread beside finishes what it was sent.
@@ -404,9 +464,35 @@ pub fn simulate_and_write_case(
     );
     let beside = beside?;
     let simulation = simulation.with_context(|| format!("{label}: simulating"))?;
-    let linear_tones = beside
-        .linear_tones
-        .context("the initial window was not handed out by the simulation")?;
+    Ok((simulation, beside))
+}
+
+/// [`run_case`] and [`write_case`] in one, the same files: the stepping starts from the
+/// rail's fit (the case's model without the table, [`Study::model_on_fit`]), and what does
+/// not need the end of the history is done on a second thread while the case is stepped
+/// (the rail table on the first case, then the frequency-domain analysis of its crossings;
+/// the linear phase's matrix pencils once the initial window is recorded;
+/// `time_history.csv`, its text, finite check, SHA-256 and temporary file, as the rows are
+/// recorded), so that after the last step only the sound, the spectra and the figures
+/// remain, on all threads, beside the time history's landing; the small files then land at
+/// once ([`ResultSet::write_all`]). An error or a stop leaves the time history's temporary
+/// file removed. Returns the case's summary.
+pub fn simulate_and_write_case(
+    set: &mut ResultSet,
+    source: &Source,
+    setup: &Setup,
+    case: Option<usize>,
+    figures: bool,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<CaseSummary> {
+    let (input, drawn) = case_input(source, case)?;
+    let label = label(case);
+    let history = set.stream_csv(&format!("{label}/time_history.csv"))?;
+    let (simulation, beside) =
+        step_beside(source, setup, (&input, &label), Some(history), progress)?;
+    let history = beside
+        .history
+        .context("time_history.csv was not streamed")?;
     let params = &setup.report_params;
     let staged = figures
         .then(|| plots::SimulationFigures::stage(set, &label))
@@ -415,10 +501,16 @@ pub fn simulate_and_write_case(
     // disk for 30 MB) on a thread of its own, and on the rayon pool the report (the sound's
     // modal spectra), the spectra and the figures.
     let (landed, (report, (spectra, pictures))) = alongside(
-        || set.land(beside.history),
+        || set.land(history),
         || {
             rayon::join(
-                || simulation.report_with_tones(&beside.analysis.unstable, params, linear_tones),
+                || {
+                    simulation.report_with_tones(
+                        &beside.analysis.unstable,
+                        params,
+                        beside.linear_tones,
+                    )
+                },
                 || {
                     rayon::join(
                         || spectra_files(&simulation, params),
@@ -433,33 +525,58 @@ pub fn simulate_and_write_case(
     let mut analysis = spectra?;
     analysis.push(sound_file(params, &sound)?);
     let run = case_run(source, setup, case, &drawn, simulation, report, sound);
-    write_after_history(set, &run, analysis)?;
-    for figure in pictures?.into_iter().flatten() {
-        plots::write_drawn(set, figure)?;
-    }
-    Ok(run.summary)
+    // The small files and the figures' land at once (their syncs wait for the disk).
+    let mut files = files_after_history(&run, analysis)?;
+    files.extend(
+        pictures?
+            .into_iter()
+            .flatten()
+            .flat_map(plots::Drawn::into_files),
+    );
+    // The simulation's some 100 MB of histories are freed beside the writes, not after.
+    let CaseRun {
+        simulation,
+        summary,
+        ..
+    } = run;
+    let ((), written) = alongside(move || drop(simulation), || set.write_all(&files));
+    written?;
+    Ok(summary)
 }
 
-/// The work of [`simulate_and_write_case`] beside the stepping of `model`, fed by `rx`.
+/// The work beside the stepping of `model` (of the case `input`, labelled `label`), fed by
+/// `rx`: the rail table (on the first case) and the crossings, the linear phase's pencils,
+/// and the rows of `history` if given.
 fn beside_the_stepping(
     source: &Source,
     setup: &Setup,
+    (input, label): (&CaseInput, &str),
     model: &CaseModel,
-    mut history: StreamedCsv,
+    mut history: Option<StreamedCsv>,
     rx: std::sync::mpsc::Receiver<Recorded>,
 ) -> Result<Beside> {
     let f = source.scenario.file.frequency_hz;
-    let analysis = analyse(model, f.min, f.max, &source.scenario.analysis)?;
+    // One thread for the rail table, the crossings and the pencils, so that the stepping
+    // keeps the other core (none of them depends on the number of threads).
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let analysis = one.install(|| -> Result<CaseAnalysis> {
+        let with_table = case_model(setup, input, label)?;
+        Ok(analyse(
+            &with_table,
+            f.min,
+            f.max,
+            &source.scenario.analysis,
+        )?)
+    })?;
     let names: Vec<&str> = model
         .active()
         .iter()
         .map(|a| model.input().contacts[a.index].name.as_str())
         .collect();
-    history.write(&time_history_header(&names))?;
+    if let Some(h) = &mut history {
+        h.write(&time_history_header(&names))?;
+    }
     let [f_lo, f_hi] = setup.report_params.band_hz;
-    // One thread for the pencils, so that the stepping keeps the other core (the tones do
-    // not depend on the number of threads).
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let mut linear_tones = None;
     let mut text = Vec::new();
     for recorded in rx {
@@ -469,15 +586,18 @@ fn beside_the_stepping(
                 linear_tones = Some(one.install(|| w.linear_tones(modes, f_lo, f_hi)));
             }
             Recorded::Samples(samples) => {
-                text.clear();
-                push_time_history_rows(&mut text, &samples, names.len());
-                history.write(std::str::from_utf8(&text).context("time_history.csv")?)?;
+                if let Some(h) = &mut history {
+                    text.clear();
+                    push_time_history_rows(&mut text, &samples, names.len());
+                    h.write(std::str::from_utf8(&text).context("time_history.csv")?)?;
+                }
             }
         }
     }
     Ok(Beside {
         analysis,
-        linear_tones,
+        linear_tones: linear_tones
+            .context("the initial window was not handed out by the simulation")?,
         history,
     })
 }
@@ -502,8 +622,13 @@ pub fn write_summary(
     summary: &SimulateSummary,
     rows: &[(CaseLabel, CaseReport)],
 ) -> Result<()> {
-    set.write_json("summary.json", summary)?;
-    set.write_csv("cases.csv", &cases_csv(rows))
+    let summary = json_text("summary.json", summary)?;
+    let cases = cases_csv(rows);
+    check_csv("cases.csv", &cases)?;
+    set.write_all(&[
+        ("summary.json".to_owned(), summary.into_bytes()),
+        ("cases.csv".to_owned(), cases.into_bytes()),
+    ])
 }
 
 /// `cases.csv`: one row per case, its winning tone, level, crossings and linear tones.
