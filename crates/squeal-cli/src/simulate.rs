@@ -145,10 +145,6 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
     let scenario = &source.scenario;
     let f = scenario.file.frequency_hz;
     let rail_fit = Study::fit_rail(scenario)?;
-    // The nominal check of `Study::check_nominal`: the model's set-up does not read the
-    // table.
-    let (nominal, _) = scenario.nominal()?;
-    Study::model_on_fit(scenario, rail_fit.as_ref(), &nominal)?;
     let params = SimulationParams {
         duration_s: options.duration_s,
         time_step_s: options.time_step_s,
@@ -165,6 +161,10 @@ pub fn setup<'a>(source: &'a Source, options: &Options) -> Result<Setup<'a>> {
     };
     let time_domain = TimeDomain::for_study_fit(scenario, rail_fit.as_ref(), params)
         .map_err(|e| named_as_flag(e, options))?;
+    // The nominal check of `Study::check_nominal` (the model's set-up does not read the
+    // table); after the time domain's, whose refusal of a drawn track says what to change.
+    let (nominal, _) = scenario.nominal()?;
+    Study::model_on_fit(scenario, rail_fit.as_ref(), &nominal)?;
     let report_params = ReportParams {
         band_hz: [f.min, f.max],
         radiation: RadiationParams {

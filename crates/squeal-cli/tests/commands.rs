@@ -225,6 +225,26 @@ fn simulate_writes_histories_spectra_and_a_summary() {
 }
 
 #[test]
+fn simulate_refuses_a_drawn_track_and_says_what_to_change() {
+    // The time domain realises one fixed rail; the model made from the rail's fit alone
+    // must not pre-empt the time domain's reason with its own.
+    let dir = temp("simulate-drawn-track");
+    let mut s = scenario();
+    s["track"] = json!({ "model": "continuous",
+        "rail": { "section": "60R2", "loss_factor": { "U": [0.01, 0.03] } } });
+    let path = write_scenario(&dir, &s);
+    let out = dir.join("out").display().to_string();
+    let o = squeal(&["simulate", &path, "--out", &out, "--case", "0"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(
+        err.starts_with("error: track: a track key is a distribution")
+            && err.contains("give every track key a number"),
+        "{err}"
+    );
+}
+
+#[test]
 fn simulate_seed_draws_the_perturbation() {
     // The nominal case does not depend on the seed; its perturbation does: the first row
     // of the history (the perturbed state at t = 0) changes sign with the seed, and one seed
