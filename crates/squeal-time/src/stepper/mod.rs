@@ -181,7 +181,7 @@ impl<'c> Stepper<'c> {
             .iter()
             .flat_map(|c| [c.force0[0], c.force0[1], -c.n0, c.force0[2]])
             .collect();
-        let modes = perturbed_modes(case, params, h);
+        let modes = ModeBank::new(&perturbed_modes(case, params, h));
         let (cu, cv) = implicit_matrices(&modes, case.selectors(), rail.as_ref(), nd);
         let jacobian = linearised_jacobian(&contacts);
         let history = ForceHistory::new(nd, &scale);
@@ -189,7 +189,7 @@ impl<'c> Stepper<'c> {
             contacts,
             sel: case.selectors(),
             nd,
-            modes: ModeBank::new(&modes),
+            modes,
             committed: ModalSums::default(),
             predicted: [[0.0; ND]; 2],
             rail,
@@ -327,22 +327,20 @@ fn perturbed_modes(case: &CaseModel, params: &SimulationParams, h: f64) -> Vec<M
         .collect()
 }
 
-/// `C_u = Σ_m b_{m,0} ψ_mψ_mᵀ + S U₀ Sᵀ`, `C_v = Σ_m b_{m,1} ψ_mψ_mᵀ + S V₀ Sᵀ`.
+/// `C_u = Σ_m b_{m,0} ψ_mψ_mᵀ + S U₀ Sᵀ`, `C_v = Σ_m b_{m,1} ψ_mψ_mᵀ + S V₀ Sᵀ`, the modes'
+/// part from the bank's response.
 fn implicit_matrices(
-    modes: &[ModeState],
+    modes: &ModeBank,
     sel: &StackedSelectors,
     rail: Option<&RailStepper>,
     nd: usize,
 ) -> (Mat8, Mat8) {
     let mut cu = [[0.0; ND]; ND];
     let mut cv = [[0.0; ND]; ND];
-    for m in modes {
-        for i in 0..nd {
-            for j in 0..nd {
-                cu[i][j] += m.step.b[0] * m.psi[i] * m.psi[j];
-                cv[i][j] += m.step.b[1] * m.psi[i] * m.psi[j];
-            }
-        }
+    let [mu, mv] = modes.response();
+    for i in 0..nd {
+        cu[i][..nd].copy_from_slice(&mu[i][..nd]);
+        cv[i][..nd].copy_from_slice(&mv[i][..nd]);
     }
     if let Some(r) = rail {
         let su = squeal_frames::congruence(sel, &r.u0, sel);

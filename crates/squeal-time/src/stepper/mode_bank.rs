@@ -20,7 +20,7 @@
 //! carried across the chunks: the same bits); the pass's share 10.2 % → 8.0 % (sixth pass).
 
 use super::{ModalSums, ModeState};
-use crate::dense::ND;
+use crate::dense::{Mat8, ND, add_mul};
 
 /// Modes per block: one AVX2 register of `f64`.
 const W: usize = 4;
@@ -29,6 +29,12 @@ const W: usize = 4;
 /// the next (its ≈ 30 rows, 15 KB, stay in the L1 cache), instead of each sum streaming the
 /// whole bank (≈ 110 KB for 473 modes) from L2 again.
 const CHUNK: usize = 16;
+
+/// Inert blocks after a row's whole chunks (one cache line): rows of whole chunks are
+/// multiples of 4 KiB long (16 blocks × 32 B × 8 chunks for 473 modes), so that, allocated one
+/// after the other, the same block of every row would fall in the same L1 cache set (8 ways
+/// for some 30 rows) and alias in the store-to-load check; the stagger moves each row by a line.
+const STAGGER: usize = 2;
 
 /// The W partial sums of a row sum, carried from chunk to chunk.
 type Partials = [f64; W];
@@ -55,6 +61,12 @@ pub(super) struct ModeBank {
     x: [Row; 2],
     x_pred: [Row; 2],
     p: Row,
+    /// The modal part of the end-of-step response to the end-of-step force,
+    /// `Σ_m b_{m,k} ψ_m ψ_mᵀ` (k = 0 displacement, 1 velocity), formed in mode order.
+    response: [Mat8; 2],
+    /// `Σ ψ_m x*_m` of the last pass (displacement, velocity): with `response`, the
+    /// committed `Σ ψ_m x_m` of the next (module docs).
+    predicted: [[f64; ND]; 2],
 }
 
 /// The W partial sums of one quantity, added in a fixed order.
@@ -65,7 +77,9 @@ fn reduce(v: [f64; W]) -> f64 {
 impl ModeBank {
     /// The bank of `modes` (their order is kept: mode m is lane m mod W of block m / W).
     pub fn new(modes: &[ModeState]) -> Self {
-        let blocks = modes.len().div_ceil(W);
+        // Whole chunks of blocks, so that the pass indexes fixed-size arrays (no checks), and
+        // a stagger past them (inert, never in a chunk).
+        let blocks = modes.len().div_ceil(W).div_ceil(CHUNK) * CHUNK + STAGGER;
         let row = |f: &dyn Fn(&ModeState) -> f64| -> Row {
             let mut r = vec![[0.0; W]; blocks];
             for (m, mode) in modes.iter().enumerate() {
@@ -85,12 +99,30 @@ impl ModeBank {
             x: std::array::from_fn(|i| row(&|m| m.x[i])),
             x_pred: [row(&|_| 0.0), row(&|_| 0.0)],
             p: row(&|_| 0.0),
+            response: std::array::from_fn(|k| {
+                let mut c = [[0.0; ND]; ND];
+                for m in modes {
+                    for (i, ci) in c.iter_mut().enumerate() {
+                        for (j, cij) in ci.iter_mut().enumerate() {
+                            *cij += m.step.b[k] * m.psi[i] * m.psi[j];
+                        }
+                    }
+                }
+                c
+            }),
+            predicted: [[0.0; ND]; 2],
         }
     }
 
+    /// `Σ_m b_{m,k} ψ_m ψ_mᵀ` (k = 0 displacement, 1 velocity): the modes' part of the
+    /// implicit matrices.
+    pub fn response(&self) -> &[Mat8; 2] {
+        &self.response
+    }
+
     /// The modal velocities q̇ in mode order.
-    pub fn velocities(&self) -> impl Iterator<Item = f64> + '_ {
-        self.x[1].iter().flatten().copied().take(self.modes)
+    pub fn velocities(&self) -> &[f64] {
+        &self.x[1].as_flattened()[..self.modes]
     }
 
     /// `Σ_m ψ_m q̇_m` over the first `nd` contact DOFs (the start's wheel velocity).
@@ -118,7 +150,9 @@ impl ModeBank {
         };
         match avx2 {
             #[cfg(target_arch = "x86_64")]
-            Some(simd) => simd.vectorize(|| pulp::WithSimd::with_simd(op, simd)),
+            // The trait's entry: `with_simd` inlined into the target-feature function
+            // (through a closure, LLVM may keep the body out of it, with the intrinsics as calls).
+            Some(simd) => pulp::Simd::vectorize(simd, op),
             _ => pulp::WithSimd::with_simd(op, pulp::Scalar::new()),
         }
     }
@@ -179,6 +213,18 @@ fn dots<const N: usize>(
     }
 }
 
+/// Chunk `i` of a row (rows are whole chunks long).
+#[inline(always)]
+fn chunk_of(r: &Row, i: usize) -> &[[f64; W]; CHUNK] {
+    &r.as_chunks::<CHUNK>().0[i]
+}
+
+/// Chunk `i` of a row, to write.
+#[inline(always)]
+fn chunk_of_mut(r: &mut Row, i: usize) -> &mut [[f64; W]; CHUNK] {
+    &mut r.as_chunks_mut::<CHUNK>().0[i]
+}
+
 /// [`ModeBank::pass`] as a pulp operation (its body inlined into the target-feature function).
 struct Pass<'a> {
     bank: &'a mut ModeBank,
@@ -192,12 +238,25 @@ impl pulp::WithSimd for Pass<'_> {
     type Output = (ModalSums, [[f64; ND]; 2]);
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
+        // The contact DOFs as a constant for one and two contacts, so that the loops over
+        // them are unrolled (the same operations in the same order).
+        match self.nd {
+            8 => self.run(8),
+            4 => self.run(4),
+            nd => self.run(nd),
+        }
+    }
+}
+
+impl Pass<'_> {
+    #[inline(always)]
+    fn run(self, nd: usize) -> (ModalSums, [[f64; ND]; 2]) {
         let Self {
             bank,
             f,
-            nd,
             commit,
             quad,
+            ..
         } = self;
         let ModeBank {
             psi,
@@ -210,59 +269,93 @@ impl pulp::WithSimd for Pass<'_> {
             x,
             x_pred,
             p,
+            response,
+            predicted,
             ..
         } = bank;
         let [q_row, qd_row] = x;
         let [qp_row, qdp_row] = x_pred;
-        // Per contact DOF: Σψq, Σψq̇, Σψx*, Σψẋ*; the point-0 sums; power and energy.
-        let mut psi_sums = [[[0.0; W]; 4]; ND];
+        let mut out = ModalSums::default();
+        // Σψq and Σψq̇ of the committed state: x = x* + b p, so Σψx = Σψx* + (Σ b ψψᵀ) f
+        // from the last pass's sums, without a pass over the modes (the start's state is
+        // not of that form: summed).
+        if commit {
+            [out.uw, out.vw] = *predicted;
+            add_mul(&mut out.uw, &response[0], f, nd);
+            add_mul(&mut out.vw, &response[1], f, nd);
+        } else {
+            for i in 0..nd {
+                out.uw[i] = row_dot(quad, &psi[i], q_row);
+                out.vw[i] = row_dot(quad, &psi[i], qd_row);
+            }
+        }
+        // Per group of four contact DOFs, their Σψx*, Σψẋ* side by side; the point-0 sums;
+        // power and energy.
+        let mut pred_sums = [[[0.0; W]; 8]; ND / 4];
         let mut point0 = [[0.0; W]; 6];
         let (mut power, mut energy) = ([0.0; W], [0.0; W]);
-        for start in (0..p.len()).step_by(CHUNK) {
-            let chunk = start..(start + CHUNK).min(p.len());
+        for chunk_index in 0..p.len() / CHUNK {
+            let chunk = chunk_index * CHUNK..(chunk_index + 1) * CHUNK;
             // The state, block by block: p, x and x* of each mode exactly as in the per-mode
-            // form (`dot` in DOF order, `ModalStep::predict`'s sums).
-            for k in chunk.clone() {
+            // form (`dot` in DOF order, `ModalStep::predict`'s sums). Every row taken as the
+            // chunk's fixed-size array first, so the indexing below is not checked.
+            let c = |r| chunk_of(r, chunk_index);
+            let n = CHUNK;
+            let psi_c: [&[[f64; W]; CHUNK]; ND] = psi.each_ref().map(c);
+            let (b0, b1) = (c(&b[0]), c(&b[1]));
+            let ([p00, p01], [p10, p11]) = (phi[0].each_ref().map(c), phi[1].each_ref().map(c));
+            let (a0, a1) = (c(&a[0]), c(&a[1]));
+            let p_c = chunk_of_mut(p, chunk_index);
+            let (q_c, qd_c) = (
+                chunk_of_mut(q_row, chunk_index),
+                chunk_of_mut(qd_row, chunk_index),
+            );
+            let (qp_c, qdp_c) = (
+                chunk_of_mut(qp_row, chunk_index),
+                chunk_of_mut(qdp_row, chunk_index),
+            );
+            for k in 0..n {
                 let mut pk = [0.0; W];
-                for (row, fi) in psi[..nd].iter().zip(f) {
+                for (row, fi) in psi_c[..nd].iter().zip(f) {
                     let r = &row[k];
                     for l in 0..W {
                         pk[l] += r[l] * fi;
                     }
                 }
-                p[k] = pk;
-                let (mut q, mut qd) = (q_row[k], qd_row[k]);
+                p_c[k] = pk;
+                let (mut q, mut qd) = (q_c[k], qd_c[k]);
                 if commit {
-                    let (b0, b1) = (&b[0][k], &b[1][k]);
                     for l in 0..W {
-                        q[l] = qp_row[k][l] + b0[l] * pk[l];
-                        qd[l] = qdp_row[k][l] + b1[l] * pk[l];
+                        q[l] = qp_c[k][l] + b0[k][l] * pk[l];
+                        qd[l] = qdp_c[k][l] + b1[k][l] * pk[l];
                     }
-                    q_row[k] = q;
-                    qd_row[k] = qd;
+                    q_c[k] = q;
+                    qd_c[k] = qd;
                 }
                 let (mut qp, mut qdp) = ([0.0; W], [0.0; W]);
-                let ([p00, p01], [p10, p11]) = (&phi[0], &phi[1]);
-                let (a0, a1) = (&a[0][k], &a[1][k]);
                 for l in 0..W {
-                    qp[l] = p00[k][l] * q[l] + p01[k][l] * qd[l] + a0[l] * pk[l];
-                    qdp[l] = p10[k][l] * q[l] + p11[k][l] * qd[l] + a1[l] * pk[l];
+                    qp[l] = p00[k][l] * q[l] + p01[k][l] * qd[l] + a0[k][l] * pk[l];
+                    qdp[l] = p10[k][l] * q[l] + p11[k][l] * qd[l] + a1[k][l] * pk[l];
                 }
-                qp_row[k] = qp;
-                qdp_row[k] = qdp;
+                qp_c[k] = qp;
+                qdp_c[k] = qdp;
             }
             // The chunk's share of the sums, while its rows are in the L1 cache.
-            let state = [&q_row[chunk.clone()], &qd_row[chunk.clone()]];
-            let pred = [&qp_row[chunk.clone()], &qdp_row[chunk.clone()]];
-            for (row, sums) in psi[..nd].iter().zip(&mut psi_sums) {
-                let row = &row[chunk.clone()];
-                dots(quad, sums, [row; 4], [state[0], state[1], pred[0], pred[1]]);
+            let (qp, qdp) = (&qp_row[chunk.clone()], &qdp_row[chunk.clone()]);
+            for (rows, sums) in psi[..nd].chunks_exact(4).zip(&mut pred_sums) {
+                let r: [&[[f64; W]]; 4] = std::array::from_fn(|i| &rows[i][chunk.clone()]);
+                dots(
+                    quad,
+                    sums,
+                    [r[0], r[0], r[1], r[1], r[2], r[2], r[3], r[3]],
+                    [qp, qdp, qp, qdp, qp, qdp, qp, qdp],
+                );
             }
             dots(
                 quad,
                 &mut point0,
                 phi0.each_ref().map(|r| &r[chunk.clone()]),
-                [state[1]; 6],
+                [&qd_row[chunk.clone()]; 6],
             );
             for k in chunk {
                 let (q, qd, c, w2) = (&q_row[k], &qd_row[k], &damping[k], &omega2[k]);
@@ -272,15 +365,15 @@ impl pulp::WithSimd for Pass<'_> {
                 }
             }
         }
-        let mut out = ModalSums::default();
-        let mut predicted = [[0.0; ND]; 2];
-        for (i, sums) in psi_sums.iter().enumerate().take(nd) {
-            [out.uw[i], out.vw[i], predicted[0][i], predicted[1][i]] = sums.map(reduce);
+        for i in 0..nd {
+            let sums = &pred_sums[i / 4];
+            predicted[0][i] = reduce(sums[2 * (i % 4)]);
+            predicted[1][i] = reduce(sums[2 * (i % 4) + 1]);
         }
         out.point0 = point0.map(reduce);
         out.damping_power = reduce(power);
         out.wheel_energy = reduce(energy);
-        (out, predicted)
+        (out, *predicted)
     }
 }
 
@@ -365,8 +458,15 @@ mod tests {
                 reduce(s)
             };
             for i in 0..ND {
-                assert_eq!(got.uw[i], whole(&bank.psi[i], &bank.x[0]));
-                assert_eq!(got.vw[i], whole(&bank.psi[i], &bank.x[1]));
+                // The committed sums are formed from the last prediction and the response
+                // (module docs): the same within round-off of their terms.
+                let (uw, vw) = (
+                    whole(&bank.psi[i], &bank.x[0]),
+                    whole(&bank.psi[i], &bank.x[1]),
+                );
+                let close = |a: f64, b: f64, s: f64| (a - b).abs() <= 1e3 * f64::EPSILON * s;
+                assert!(close(got.uw[i], uw, 1e-6), "uw[{i}] {} vs {uw}", got.uw[i]);
+                assert!(close(got.vw[i], vw, 1.0), "vw[{i}] {} vs {vw}", got.vw[i]);
                 assert_eq!(predicted[0][i], whole(&bank.psi[i], &bank.x_pred[0]));
                 assert_eq!(predicted[1][i], whole(&bank.psi[i], &bank.x_pred[1]));
             }
@@ -413,7 +513,7 @@ mod tests {
                 }
                 energy += 0.5 * (qd * qd + m.omega * m.omega * q * q);
             }
-            let velocities: Vec<f64> = bank.velocities().collect();
+            let velocities = bank.velocities().to_vec();
             let want: Vec<f64> = reference.iter().map(|m| m.x[1]).collect();
             assert_eq!(velocities, want);
             for m in 0..reference.len() {

@@ -57,10 +57,10 @@ impl Recorder {
     /// the balance (friction, modal damping, rail, wheel and Hertz energies).
     pub fn record(&mut self, n: usize, t: f64, s: &Stepper) {
         if n >= self.window_start {
-            self.modal_rows.extend(s.modes.velocities());
+            self.modal_rows.extend_from_slice(s.modes.velocities());
         }
         if n < self.initial_steps {
-            self.initial_rows.extend(s.modes.velocities());
+            self.initial_rows.extend_from_slice(s.modes.velocities());
             if n + 1 == self.initial_steps {
                 let window = self.window(0.0, &self.initial_rows);
                 self.initial_window = Some(Arc::new(window));
