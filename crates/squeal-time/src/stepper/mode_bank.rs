@@ -18,6 +18,11 @@
 //! issue 20 fifth pass). The state and the sums run chunk by chunk of [`CHUNK`] blocks, so
 //! that the rows are read from the L2 cache once per step, not once per sum (the partial sums
 //! carried across the chunks: the same bits); the pass's share 10.2 % → 8.0 % (sixth pass).
+//! The committed state's `Σ ψ_m x_m` is not summed over the modes: `x = x* + b p`, so it is
+//! the last pass's `Σ ψ_m x*_m` plus `(Σ_m b_m ψ_m ψ_mᵀ) f` (round-off apart; only recorded,
+//! never fed back). The rows are whole chunks long, indexed as fixed-size arrays (no bounds
+//! checks), with a one-line stagger so that rows of a multiple of 4 KiB do not put the same
+//! block of every row into one L1 set; the pass's instructions −31 % (seventh pass).
 
 use super::{ModalSums, ModeState};
 use crate::dense::{Mat8, ND, add_mul};
