@@ -1,6 +1,7 @@
 //! Cost of the 6x6 rail mobility at one frequency: direct evaluation and via the table;
-//! cost of building the table and of a built-in section (table look-up, and the computation
-//! from the outline that the table replaces).
+//! cost of building the table, of the rail's rational fit (the time domain's start-up) and
+//! of a built-in section (table look-up, and the computation from the outline that the
+//! table replaces).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -26,6 +27,11 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("rail_mobility direct, one-beam lateral", |b| {
         b.iter(|| rail_mobility(black_box(&track), black_box(w), &one).unwrap())
+    });
+    c.bench_function("RailFit::for_track 100-5000 Hz", |b| {
+        b.iter(|| {
+            RailFit::for_track(black_box(&track), 100.0, 5000.0, &RailFitParams::default()).unwrap()
+        })
     });
     let table = RailMobilityTable::new(&track, 100.0, 5000.0, &TableParams::default()).unwrap();
     c.bench_function("RailMobilityTable::eval", |b| {

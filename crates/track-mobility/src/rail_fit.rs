@@ -338,7 +338,14 @@ impl RailFit {
             }
             groups.push(group);
         }
-        let re_max = data.iter().map(max_eigen_re).fold(0.0f64, f64::max);
+        // The eigenvalues at independent points in parallel, each reduced in the points'
+        // order (the same bits on any number of threads).
+        let re_max = data
+            .par_iter()
+            .map(max_eigen_re)
+            .collect::<Vec<_>>()
+            .into_iter()
+            .fold(0.0f64, f64::max);
         let mut model = Self {
             groups,
             report: RailFitReport {
@@ -352,10 +359,12 @@ impl RailFit {
                 longest_time_constant_s: 0.0,
             },
         };
-        let mut min_eig = f64::INFINITY;
-        for omega in passivity_grid(lo, hi) {
-            min_eig = min_eig.min(min_eigen_re(&model.mobility(omega)));
-        }
+        let mut min_eig = passivity_grid(lo, hi)
+            .par_iter()
+            .map(|&omega| min_eigen_re(&model.mobility(omega)))
+            .collect::<Vec<_>>()
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
         min_eig = min_eig.min(min_eigen_re(
             &model.feedthrough().map(|r| r.map(|v| C::new(v, 0.0))),
         ));

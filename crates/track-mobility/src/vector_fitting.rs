@@ -33,6 +33,7 @@ use crate::error::{TrackError, out_of_range};
 use faer::Mat;
 use faer::linalg::solvers::{Solve, SolveLstsq};
 use num_complex::Complex64 as C;
+use rayon::prelude::*;
 
 type Result<T> = std::result::Result<T, TrackError>;
 
@@ -413,7 +414,8 @@ pub(crate) fn enforce_passivity(
             }
         }
     };
-    // Re Y at ω (∞ for None) and the real parts of the basis there.
+    // The real parts of the basis at ω (∞ for None): the poles do not move, so once per
+    // point of the grid, not per correction.
     let re_basis = |omega: Option<f64>| -> Vec<f64> {
         match omega {
             Some(w) => basis(&poles, C::new(0.0, w), true)
@@ -426,9 +428,11 @@ pub(crate) fn enforce_passivity(
                 .collect(),
         }
     };
-    let re_y = |f: &RationalFit, omega: Option<f64>| -> Mat<f64> {
-        let rb = re_basis(omega);
-        let c = coefficients(f);
+    let mut points: Vec<Option<f64>> = grid.iter().map(|&w| Some(w)).collect();
+    points.push(None);
+    let point_basis: Vec<Vec<f64>> = points.iter().map(|&w| re_basis(w)).collect();
+    // Re Y from the coefficients `c` and the real parts of the basis `rb` at one point.
+    let re_y = |c: &[f64], rb: &[f64]| -> Mat<f64> {
         let mut m = Mat::<f64>::zeros(b, b);
         for (e, &(i, j)) in entries.iter().enumerate() {
             let v: f64 = (0..np).map(|q| rb[q] * c[e * np + q]).sum();
@@ -437,22 +441,28 @@ pub(crate) fn enforce_passivity(
         }
         m
     };
-    let scale = grid
+    let c0 = coefficients(fit);
+    let scale = point_basis[..grid.len()]
         .iter()
-        .map(|&w| {
-            let m = re_y(fit, Some(w));
+        .map(|rb| {
+            let m = re_y(&c0, rb);
             (0..b).map(|i| m[(i, i)].abs()).fold(0.0, f64::max)
         })
         .fold(0.0, f64::max);
     let margin = 1e-7 * scale;
     for _ in 0..30 {
         // λ_min along the grid; violations at its local minima, plus ω → ∞.
-        let mut points: Vec<Option<f64>> = grid.iter().map(|&w| Some(w)).collect();
-        points.push(None);
-        let eig: Vec<(f64, Vec<f64>)> = points
-            .iter()
-            .map(|&w| {
-                let m = re_y(fit, w);
+        // The points are independent: in parallel (the fit is the time domain's start-up),
+        // collected in order.
+        let c = coefficients(fit);
+        let eig: Vec<(f64, Vec<f64>)> = point_basis
+            .par_iter()
+            .map(|rb| {
+                let m = re_y(&c, rb);
+                if b == 1 {
+                    // A 1×1 block is its own eigenvalue (what the eigensolver returns too).
+                    return (m[(0, 0)], vec![1.0]);
+                }
                 match m.self_adjoint_eigen(faer::Side::Lower) {
                     Ok(e) => (e.S()[0], (0..b).map(|i| e.U()[(i, 0)]).collect()),
                     Err(_) => (f64::NAN, vec![0.0; b]),
@@ -465,7 +475,7 @@ pub(crate) fn enforce_passivity(
             let is_min = k + 1 == points.len()
                 || ((k == 0 || eig[k - 1].0 >= l) && (k + 2 >= points.len() || eig[k + 1].0 > l));
             if l < margin && is_min {
-                let rb = re_basis(points[k]);
+                let rb = &point_basis[k];
                 let mut row = vec![0.0; n];
                 for (e, &(i, j)) in entries.iter().enumerate() {
                     let f = if i == j {
@@ -492,7 +502,7 @@ pub(crate) fn enforce_passivity(
         });
         let rhs = Mat::<f64>::from_fn(n + nc, 1, |r, _| if r < n { 0.0 } else { rows[r - n].1 });
         let sol = kkt.partial_piv_lu().solve(&rhs);
-        let mut c = coefficients(fit);
+        let mut c = c;
         for (i, ci) in c.iter_mut().enumerate() {
             *ci += sol[(i, 0)];
         }

@@ -30,10 +30,6 @@ impl Poly {
     pub fn new(c: &[C]) -> Self {
         Poly(c.to_vec())
     }
-    /// The constant `c`.
-    pub fn constant(c: C) -> Self {
-        Poly(vec![c])
-    }
     /// The zero polynomial.
     pub fn zero() -> Self {
         Poly(vec![])
@@ -44,26 +40,6 @@ impl Poly {
             .iter()
             .rev()
             .fold(C::new(0.0, 0.0), |acc, c| acc * k + c)
-    }
-    fn mul(&self, o: &Poly) -> Poly {
-        if self.0.is_empty() || o.0.is_empty() {
-            return Poly::zero();
-        }
-        let mut out = vec![C::new(0.0, 0.0); self.0.len() + o.0.len() - 1];
-        for (i, a) in self.0.iter().enumerate() {
-            for (j, b) in o.0.iter().enumerate() {
-                out[i + j] += a * b;
-            }
-        }
-        Poly(out)
-    }
-    fn add_scaled(&mut self, o: &Poly, s: f64) {
-        if self.0.len() < o.0.len() {
-            self.0.resize(o.0.len(), C::new(0.0, 0.0));
-        }
-        for (a, b) in self.0.iter_mut().zip(&o.0) {
-            *a += b * s;
-        }
     }
 }
 
@@ -80,6 +56,8 @@ impl PolyMatrix {
     /// An `n x n` zero matrix with the given parities.
     pub fn zeros(parity: &[f64]) -> Self {
         let n = parity.len();
+        // The dense determinant and adjugate work on the stack up to this size.
+        assert!(n <= MAX_FIELDS, "{n} fields: at most {MAX_FIELDS}");
         PolyMatrix {
             n,
             entries: vec![Poly::zero(); n * n],
@@ -99,14 +77,29 @@ impl PolyMatrix {
         self.entries.iter().map(|p| p.eval(k)).collect()
     }
     /// The determinant as a polynomial in `k`, by expansion over column subsets.
+    ///
+    /// The minors live in one buffer (a slot of the largest possible length per column
+    /// subset) and each product in one scratch slot: the arithmetic of the expansion with
+    /// `Poly`s (same products, sums and lengths, so the same bits) without an allocation
+    /// per product.
     fn det(&self) -> Poly {
         let n = self.n;
-        // minors[S] = det of rows 0..|S|-1 and columns S (S a bit set).
-        let mut minors: Vec<Poly> = vec![Poly::zero(); 1 << n];
-        minors[0] = Poly::constant(C::new(1.0, 0.0));
+        let longest = self.entries.iter().map(|e| e.0.len()).max().unwrap_or(0);
+        // Lengths add as degrees: n factors of degree at most `longest - 1`.
+        let cap = n * longest.saturating_sub(1) + 1;
+        let zero = C::new(0.0, 0.0);
+        // minors[S] = det of rows 0..|S|-1 and columns S (S a bit set): coefficients in
+        // `buf[S cap..]`, length `len[S]` (0 for the zero polynomial).
+        let mut buf = vec![zero; (1 << n) * cap];
+        let mut len = vec![0usize; 1 << n];
+        let mut prod = vec![zero; cap];
+        buf[0] = C::new(1.0, 0.0);
+        len[0] = 1;
         for s in 1usize..(1 << n) {
             let r = s.count_ones() as usize - 1; // row index being expanded
-            let mut acc = Poly::zero();
+            let (done, rest) = buf.split_at_mut(s * cap);
+            let acc = &mut rest[..cap];
+            let mut acc_len = 0;
             let mut pos = 0;
             for j in 0..n {
                 if s & (1 << j) != 0 {
@@ -115,69 +108,134 @@ impl PolyMatrix {
                     } else {
                         -1.0
                     };
-                    let e = &self.entries[r * n + j];
-                    if !e.0.is_empty() {
-                        acc.add_scaled(&e.mul(&minors[s & !(1 << j)]), sign);
+                    let e = &self.entries[r * n + j].0;
+                    let m = s & !(1 << j);
+                    let minor = &done[m * cap..m * cap + len[m]];
+                    if !e.is_empty() && !minor.is_empty() {
+                        // prod = e * minor, then acc += prod * sign (Poly::mul, add_scaled).
+                        let pl = e.len() + minor.len() - 1;
+                        prod[..pl].fill(zero);
+                        for (i, a) in e.iter().enumerate() {
+                            for (l, b) in minor.iter().enumerate() {
+                                prod[i + l] += a * b;
+                            }
+                        }
+                        acc_len = acc_len.max(pl);
+                        for (a, b) in acc.iter_mut().zip(&prod[..pl]) {
+                            *a += b * sign;
+                        }
                     }
                     pos += 1;
                 }
             }
-            minors[s] = acc;
+            len[s] = acc_len;
         }
-        minors[(1 << n) - 1].clone()
+        let full = (1 << n) - 1;
+        Poly(buf[full * cap..full * cap + len[full]].to_vec())
     }
 }
 
-/// Determinant of a small dense complex matrix (Gaussian elimination, partial pivoting).
-fn det_dense(mut a: Vec<C>, n: usize) -> C {
+/// The most fields a [`PolyMatrix`] has (the two-beam web model's six).
+const MAX_FIELDS: usize = 6;
+
+/// `|a|` against `|b|` as `a.norm().total_cmp(&b.norm())` orders them, from the squared
+/// norms where these decide (no `hypot`): each squared norm is within 2 roundings of the
+/// exact one, so a ratio beyond `1 + 1e-12` orders the norms the same way; an exact zero
+/// (a structural zero of `D`) is below any finite non-zero value; near ties, non-normal or
+/// non-finite squares fall back to the norms themselves.
+fn cmp_norm(a: C, b: C) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    let (x, y) = (a.norm_sqr(), b.norm_sqr());
+    let zero = C::new(0.0, 0.0);
+    if x.is_normal() && y.is_normal() {
+        if x > y * (1.0 + 1e-12) {
+            return Ordering::Greater;
+        }
+        if y > x * (1.0 + 1e-12) {
+            return Ordering::Less;
+        }
+    } else if a == zero && b == zero {
+        return Ordering::Equal;
+    } else if a == zero && b.is_finite() {
+        return Ordering::Less;
+    } else if b == zero && a.is_finite() {
+        return Ordering::Greater;
+    }
+    a.norm().total_cmp(&b.norm())
+}
+
+/// Determinant of a small dense complex matrix (Gaussian elimination, partial pivoting on
+/// the largest modulus), in place; `n x n` row-major in `a`.
+fn det_dense(a: &[C], n: usize) -> C {
+    match n {
+        0 => C::new(1.0, 0.0),
+        1 => det_fixed::<1>(a),
+        2 => det_fixed::<2>(a),
+        3 => det_fixed::<3>(a),
+        4 => det_fixed::<4>(a),
+        5 => det_fixed::<5>(a),
+        // n <= MAX_FIELDS (asserted by `PolyMatrix::zeros`).
+        _ => det_fixed::<MAX_FIELDS>(a),
+    }
+}
+
+/// [`det_dense`] for `N x N` (a compile-time size: the loops unrolled, no bounds checks).
+fn det_fixed<const N: usize>(flat: &[C]) -> C {
+    let mut a = [[C::new(0.0, 0.0); N]; N];
+    for (row, src) in a.iter_mut().zip(flat.chunks_exact(N)) {
+        row.copy_from_slice(src);
+    }
+    let zero = C::new(0.0, 0.0);
     let mut det = C::new(1.0, 0.0);
-    for c in 0..n {
-        let p = (c..n)
-            .max_by(|&i, &j| a[i * n + c].norm().total_cmp(&a[j * n + c].norm()))
+    for c in 0..N {
+        let p = (c..N)
+            .max_by(|&i, &j| cmp_norm(a[i][c], a[j][c]))
             .unwrap_or(c);
-        if a[p * n + c].norm() == 0.0 {
-            return C::new(0.0, 0.0);
+        // `== 0` is `norm() == 0` (both parts ±0; a NaN is neither).
+        if a[p][c] == zero {
+            return zero;
         }
         if p != c {
-            for j in 0..n {
-                a.swap(p * n + j, c * n + j);
-            }
+            a.swap(p, c);
             det = -det;
         }
-        let piv = a[c * n + c];
+        let piv = a[c][c];
         det *= piv;
-        for i in c + 1..n {
-            let f = a[i * n + c] / piv;
-            for j in c..n {
-                let v = a[c * n + j];
-                a[i * n + j] -= f * v;
+        for i in c + 1..N {
+            let f = a[i][c] / piv;
+            for j in c..N {
+                let v = a[c][j];
+                a[i][j] -= f * v;
             }
         }
     }
     det
 }
 
-/// Adjugate of a dense complex matrix by cofactors (works for singular matrices).
-fn adjugate(a: &[C], n: usize) -> Vec<C> {
+/// Adjugate of a dense complex matrix (`n <= MAX_FIELDS`, row-major) by cofactors (works
+/// for singular matrices), into `adj`.
+fn adjugate(a: &[C], n: usize, adj: &mut [C]) {
+    debug_assert!(n <= MAX_FIELDS && a.len() == n * n && adj.len() == n * n);
     if n == 1 {
-        return vec![C::new(1.0, 0.0)];
+        adj[0] = C::new(1.0, 0.0);
+        return;
     }
-    let mut adj = vec![C::new(0.0, 0.0); n * n];
-    let mut minor = Vec::with_capacity((n - 1) * (n - 1));
+    let mut minor = [C::new(0.0, 0.0); (MAX_FIELDS - 1) * (MAX_FIELDS - 1)];
+    let m = n - 1;
     for i in 0..n {
         for j in 0..n {
-            minor.clear();
-            for r in (0..n).filter(|&r| r != i) {
-                for c in (0..n).filter(|&c| c != j) {
-                    minor.push(a[r * n + c]);
+            for r in 0..m {
+                let row = &a[(r + usize::from(r >= i)) * n..][..n];
+                let out = &mut minor[r * m..(r + 1) * m];
+                for (c, o) in out.iter_mut().enumerate() {
+                    *o = row[c + usize::from(c >= j)];
                 }
             }
             let sign = if (i + j).is_multiple_of(2) { 1.0 } else { -1.0 };
             // adj = cofactor matrix transposed
-            adj[j * n + i] = det_dense(minor.clone(), n - 1) * sign;
+            adj[j * n + i] = det_dense(&minor[..m * m], m) * sign;
         }
     }
-    adj
 }
 
 /// Roots of `sum c_i s^i` (ascending; the leading coefficient must be non-zero) by the
@@ -219,7 +277,7 @@ pub(crate) fn poly_roots(c: &[C]) -> Option<Vec<C>> {
         let mut moved = 0.0f64;
         for j in 0..m {
             let (p, dp) = ev(z[j]);
-            if p.norm() == 0.0 {
+            if p == C::new(0.0, 0.0) {
                 continue;
             }
             let ratio = p / dp;
@@ -239,7 +297,7 @@ pub(crate) fn poly_roots(c: &[C]) -> Option<Vec<C>> {
     for zj in z.iter_mut() {
         for _ in 0..3 {
             let (p, dp) = ev(*zj);
-            if dp.norm() > 0.0 {
+            if dp != C::new(0.0, 0.0) {
                 *zj -= p / dp;
             }
         }
@@ -291,12 +349,16 @@ impl Residues {
                 k = -k;
             }
             let dp = dq.eval(s) * 2.0 * k;
-            if dp.norm() == 0.0 || !dp.re.is_finite() {
+            if dp == C::new(0.0, 0.0) || !dp.re.is_finite() {
                 return Err(fail("double wavenumber root (undamped cut-on)"));
             }
-            let adj = adjugate(&d.eval(k), d.n);
+            let mut adj = vec![C::new(0.0, 0.0); d.n * d.n];
+            adjugate(&d.eval(k), d.n, &mut adj);
             let f = C::new(0.0, -1.0) / dp;
-            terms.push((k, adj.into_iter().map(|a| a * f).collect()));
+            for a in &mut adj {
+                *a *= f;
+            }
+            terms.push((k, adj));
         }
         Ok(Residues {
             n: d.n,
@@ -375,6 +437,209 @@ impl Residues {
 mod tests {
     use super::*;
 
+    /// `a b` for polynomials (ascending coefficients; empty is zero).
+    fn mul(a: &[C], b: &[C]) -> Vec<C> {
+        if a.is_empty() || b.is_empty() {
+            return vec![];
+        }
+        let mut out = vec![C::new(0.0, 0.0); a.len() + b.len() - 1];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                out[i + j] += x * y;
+            }
+        }
+        out
+    }
+
+    /// The determinant's expansion over column subsets written with one vector per minor
+    /// and per product (the form `PolyMatrix::det` had before its buffer): the reference
+    /// its bits are checked against.
+    fn det_by_vectors(d: &PolyMatrix) -> Vec<C> {
+        let n = d.n;
+        let mut minors: Vec<Vec<C>> = vec![vec![]; 1 << n];
+        minors[0] = vec![C::new(1.0, 0.0)];
+        for s in 1usize..(1 << n) {
+            let r = s.count_ones() as usize - 1;
+            let mut acc: Vec<C> = vec![];
+            let mut pos = 0;
+            for j in 0..n {
+                if s & (1 << j) != 0 {
+                    let sign = if (r + pos).is_multiple_of(2) {
+                        1.0
+                    } else {
+                        -1.0
+                    };
+                    let e = &d.entries[r * n + j].0;
+                    if !e.is_empty() {
+                        let p = mul(e, &minors[s & !(1 << j)]);
+                        if acc.len() < p.len() {
+                            acc.resize(p.len(), C::new(0.0, 0.0));
+                        }
+                        for (a, b) in acc.iter_mut().zip(&p) {
+                            *a += b * sign;
+                        }
+                    }
+                    pos += 1;
+                }
+            }
+            minors[s] = acc;
+        }
+        minors[(1 << n) - 1].clone()
+    }
+
+    /// Gaussian elimination pivoting on `norm()` (`hypot`), on a vector: the reference for
+    /// `det_dense`'s bits.
+    fn det_by_hypot(mut a: Vec<C>, n: usize) -> C {
+        let mut det = C::new(1.0, 0.0);
+        for c in 0..n {
+            let p = (c..n)
+                .max_by(|&i, &j| a[i * n + c].norm().total_cmp(&a[j * n + c].norm()))
+                .unwrap_or(c);
+            if a[p * n + c].norm() == 0.0 {
+                return C::new(0.0, 0.0);
+            }
+            if p != c {
+                for j in 0..n {
+                    a.swap(p * n + j, c * n + j);
+                }
+                det = -det;
+            }
+            let piv = a[c * n + c];
+            det *= piv;
+            for i in c + 1..n {
+                let f = a[i * n + c] / piv;
+                for j in c..n {
+                    let v = a[c * n + j];
+                    a[i * n + j] -= f * v;
+                }
+            }
+        }
+        det
+    }
+
+    /// A reproducible stream of numbers in [-1, 1) (a linear congruential generator).
+    fn stream(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed;
+        move || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    /// The web model's `D(k)` at 1.55 kHz (the default track's rail and supports).
+    fn web_matrix() -> PolyMatrix {
+        let track = crate::TrackConfig::default().build().unwrap();
+        let crate::Track::Supported(rail) = &track else {
+            panic!("the default track is supported")
+        };
+        let w = 2.0 * std::f64::consts::PI * 1550.0;
+        let sup = &rail.support;
+        rail.two_beam().unwrap().dynamic_stiffness(
+            sup.stiffness_per_m(crate::Direction::Lateral, w),
+            sup.stiffness_per_m(crate::Direction::Roll, w),
+            w,
+        )
+    }
+
+    #[test]
+    fn the_buffered_determinant_has_the_bits_of_the_expansion_by_vectors() {
+        let mut next = stream(7);
+        let mut random = PolyMatrix::zeros(&[1.0, -1.0, 1.0, 1.0]);
+        for i in 0..4 {
+            for j in 0..4 {
+                // Entries of degree 0 to 2 and some structural zeros.
+                for power in 0..(i + j) % 3 + 1 {
+                    if (i * 4 + j + power) % 5 != 0 {
+                        random.add(i, j, power, C::new(next(), next()));
+                    }
+                }
+            }
+        }
+        for d in [web_matrix(), random] {
+            let (a, b) = (d.det().0, det_by_vectors(&d));
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(
+                    (x.re.to_bits(), x.im.to_bits()),
+                    (y.re.to_bits(), y.im.to_bits())
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_norm_order_without_hypot_is_the_order_of_the_norms() {
+        let mut next = stream(11);
+        let tiny = f64::MIN_POSITIVE;
+        let mut values = vec![
+            C::new(0.0, 0.0),
+            C::new(-0.0, 0.0),
+            C::new(3.0, 4.0),
+            C::new(4.0, -3.0),
+            C::new(5.0, 0.0),
+            C::new(tiny, 0.0),
+            C::new(tiny * 1e-10, tiny * 1e-12),
+            C::new(1e200, 1e200),
+            C::new(f64::INFINITY, 0.0),
+            C::new(f64::NAN, 1.0),
+        ];
+        for _ in 0..200 {
+            let (re, im) = (next(), next());
+            values.push(C::new(re, im));
+            // Near ties: the same modulus rotated, and one ulp apart.
+            values.push(C::new(im, re));
+            values.push(C::new(re, f64::from_bits(im.to_bits() + 1)));
+        }
+        for a in &values {
+            for b in &values {
+                assert_eq!(
+                    cmp_norm(*a, *b),
+                    a.norm().total_cmp(&b.norm()),
+                    "{a} vs {b}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_dense_determinant_has_the_bits_of_the_hypot_pivoting() {
+        // The adjugate's 5x5 minors of the web model at its roots, and random matrices of
+        // every size with ties in modulus and zeros.
+        let d = web_matrix();
+        let q: Vec<C> = d.det().0.iter().step_by(2).copied().collect();
+        let mut cases: Vec<(Vec<C>, usize)> = Vec::new();
+        for s in poly_roots(&q).unwrap() {
+            let a = d.eval(-s.sqrt());
+            for skip in 0..6 {
+                let minor: Vec<C> = (0..36)
+                    .filter(|&i| i / 6 != skip && i % 6 != (skip + 1) % 6)
+                    .map(|i| a[i])
+                    .collect();
+                cases.push((minor, 5));
+            }
+        }
+        let mut next = stream(3);
+        for n in 1..=6 {
+            for t in 0..20 {
+                let mut a: Vec<C> = (0..n * n).map(|_| C::new(next(), next())).collect();
+                if t % 3 == 0 {
+                    a[0] = C::new(0.0, 0.0);
+                    a[n * n - 1] = C::new(a[n - 1].im, a[n - 1].re);
+                }
+                cases.push((a, n));
+            }
+        }
+        for (a, n) in cases {
+            let (x, y) = (det_dense(&a, n), det_by_hypot(a.clone(), n));
+            assert_eq!(
+                (x.re.to_bits(), x.im.to_bits()),
+                (y.re.to_bits(), y.im.to_bits())
+            );
+        }
+    }
+
     #[test]
     fn roots_of_a_known_quartic() {
         // (s - 1)(s + 2i)(s - 1e-3)(s + 50)
@@ -384,11 +649,11 @@ mod tests {
             C::new(1e-3, 0.0),
             C::new(-50.0, 0.0),
         ];
-        let mut p = Poly::constant(C::new(1.0, 0.0));
+        let mut p = vec![C::new(1.0, 0.0)];
         for ri in r {
-            p = p.mul(&Poly::new(&[-ri, C::new(1.0, 0.0)]));
+            p = mul(&p, &[-ri, C::new(1.0, 0.0)]);
         }
-        let found = poly_roots(&p.0).unwrap();
+        let found = poly_roots(&p).unwrap();
         for ri in r {
             let best = found
                 .iter()
@@ -409,7 +674,7 @@ mod tests {
             }
         }
         let k = C::new(0.37, -0.21);
-        let a = det_dense(d.eval(k), 3);
+        let a = det_dense(&d.eval(k), 3);
         let b = d.det().eval(k);
         assert!((a - b).norm() < 1e-12 * a.norm());
     }
@@ -422,8 +687,9 @@ mod tests {
             C::new(0.0, 1.0),
             C::new(-1.0, 0.5),
         ];
-        let adj = adjugate(&a, 2);
-        let det = det_dense(a.clone(), 2);
+        let mut adj = vec![C::new(0.0, 0.0); 4];
+        adjugate(&a, 2, &mut adj);
+        let det = det_dense(&a, 2);
         for i in 0..2 {
             for j in 0..2 {
                 let v: C = (0..2).map(|m| adj[i * 2 + m] * a[m * 2 + j]).sum();
