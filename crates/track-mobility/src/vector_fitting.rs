@@ -161,28 +161,33 @@ fn relocate(
             *sc = 1.0;
         }
     }
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    for (e, y) in data.iter().enumerate() {
-        let w = &weights[e];
-        let mut num_scale = vec![0.0f64; np];
-        for (j, sc) in num_scale.iter_mut().enumerate() {
-            let n: f64 = (0..k).map(|i| (w[i] * num[i][j]).norm_sqr()).sum();
-            *sc = if n > 0.0 { n.sqrt() } else { 1.0 };
-        }
-        let a = Mat::<f64>::from_fn(2 * k, np + ns, |r, c| {
-            let i = r / 2;
-            let v = if c < np {
-                w[i] * num[i][c] / num_scale[c]
-            } else {
-                -w[i] * y[i] * sig[i][c - np] / sig_scale[c - np]
-            };
-            if r % 2 == 0 { v.re } else { v.im }
-        });
-        let rr = a.qr().thin_R().to_owned();
-        for r in np..(np + ns).min(2 * k) {
-            rows.push((np..np + ns).map(|c| rr[(r, c)]).collect());
-        }
-    }
+    // Each entry's reduced rows from its own QR factorisation: the entries in parallel (a
+    // group's relocation is the fit's critical path), their rows stacked in entry order.
+    let per_entry: Vec<Vec<Vec<f64>>> = data
+        .par_iter()
+        .zip(weights)
+        .map(|(y, w)| {
+            let mut num_scale = vec![0.0f64; np];
+            for (j, sc) in num_scale.iter_mut().enumerate() {
+                let n: f64 = (0..k).map(|i| (w[i] * num[i][j]).norm_sqr()).sum();
+                *sc = if n > 0.0 { n.sqrt() } else { 1.0 };
+            }
+            let a = Mat::<f64>::from_fn(2 * k, np + ns, |r, c| {
+                let i = r / 2;
+                let v = if c < np {
+                    w[i] * num[i][c] / num_scale[c]
+                } else {
+                    -w[i] * y[i] * sig[i][c - np] / sig_scale[c - np]
+                };
+                if r % 2 == 0 { v.re } else { v.im }
+            });
+            let rr = a.qr().thin_R().to_owned();
+            (np..(np + ns).min(2 * k))
+                .map(|r| (np..np + ns).map(|c| rr[(r, c)]).collect())
+                .collect()
+        })
+        .collect();
+    let rows: Vec<Vec<f64>> = per_entry.into_iter().flatten().collect();
     // Normalisation: Re Σ_k σ(s_k) = k, weighted like the data.
     let weight = (total / (k as f64 * data.len() as f64)).sqrt() * (data.len() as f64).sqrt();
     let norm_row: Vec<f64> = (0..ns)
@@ -319,18 +324,24 @@ pub(crate) fn fit(
     // Residues with the poles fixed.
     let np: usize = poles.iter().map(FitPole::dims).sum();
     let num: Vec<Vec<C>> = s.iter().map(|&v| basis(&poles, v, true)).collect();
+    // Each entry's residues by its own least squares: in parallel, collected in order.
+    let solved: Vec<Mat<f64>> = data
+        .par_iter()
+        .zip(weights)
+        .map(|(y, w)| {
+            let a = Mat::<f64>::from_fn(2 * k, np, |r, c| {
+                let v = w[r / 2] * num[r / 2][c];
+                if r % 2 == 0 { v.re } else { v.im }
+            });
+            let b = Mat::<f64>::from_fn(2 * k, 1, |r, _| {
+                let v = w[r / 2] * y[r / 2];
+                if r % 2 == 0 { v.re } else { v.im }
+            });
+            lstsq(&a, &b)
+        })
+        .collect();
     let mut residues = vec![vec![C::new(0.0, 0.0); data.len()]; poles.len()];
-    for (e, y) in data.iter().enumerate() {
-        let w = &weights[e];
-        let a = Mat::<f64>::from_fn(2 * k, np, |r, c| {
-            let v = w[r / 2] * num[r / 2][c];
-            if r % 2 == 0 { v.re } else { v.im }
-        });
-        let b = Mat::<f64>::from_fn(2 * k, 1, |r, _| {
-            let v = w[r / 2] * y[r / 2];
-            if r % 2 == 0 { v.re } else { v.im }
-        });
-        let c = lstsq(&a, &b);
+    for (e, c) in solved.iter().enumerate() {
         let mut col = 0;
         for (p, res) in poles.iter().zip(residues.iter_mut()) {
             if p.pair {
