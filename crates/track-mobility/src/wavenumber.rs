@@ -100,32 +100,23 @@ impl PolyMatrix {
             let (done, rest) = buf.split_at_mut(s * cap);
             let acc = &mut rest[..cap];
             let mut acc_len = 0;
-            let mut pos = 0;
-            for j in 0..n {
-                if s & (1 << j) != 0 {
-                    let sign = if (r + pos).is_multiple_of(2) {
-                        1.0
-                    } else {
-                        -1.0
-                    };
-                    let e = &self.entries[r * n + j].0;
-                    let m = s & !(1 << j);
-                    let minor = &done[m * cap..m * cap + len[m]];
-                    if !e.is_empty() && !minor.is_empty() {
-                        // prod = e * minor, then acc += prod * sign (Poly::mul, add_scaled).
-                        let pl = e.len() + minor.len() - 1;
-                        prod[..pl].fill(zero);
-                        for (i, a) in e.iter().enumerate() {
-                            for (l, b) in minor.iter().enumerate() {
-                                prod[i + l] += a * b;
-                            }
-                        }
-                        acc_len = acc_len.max(pl);
-                        for (a, b) in acc.iter_mut().zip(&prod[..pl]) {
-                            *a += b * sign;
+            for (j, sign) in expansion(s, n) {
+                let e = &self.entries[r * n + j].0;
+                let m = s & !(1 << j);
+                let minor = &done[m * cap..m * cap + len[m]];
+                if !e.is_empty() && !minor.is_empty() {
+                    // prod = e * minor, then acc += prod * sign.
+                    let pl = e.len() + minor.len() - 1;
+                    prod[..pl].fill(zero);
+                    for (i, a) in e.iter().enumerate() {
+                        for (l, b) in minor.iter().enumerate() {
+                            prod[i + l] += a * b;
                         }
                     }
-                    pos += 1;
+                    acc_len = acc_len.max(pl);
+                    for (a, b) in acc.iter_mut().zip(&prod[..pl]) {
+                        *a += b * sign;
+                    }
                 }
             }
             len[s] = acc_len;
@@ -133,6 +124,25 @@ impl PolyMatrix {
         let full = (1 << n) - 1;
         Poly(buf[full * cap..full * cap + len[full]].to_vec())
     }
+}
+
+/// The columns `j` of the column set `s` (a bit set of `0..n`) with the signs of their
+/// cofactors when row `|s| - 1` is expanded over them (Laplace).
+fn expansion(s: usize, n: usize) -> impl Iterator<Item = (usize, f64)> {
+    let r = s.count_ones() as usize - 1;
+    (0..n)
+        .filter(move |j| s & (1 << j) != 0)
+        .enumerate()
+        .map(move |(pos, j)| {
+            (
+                j,
+                if (r + pos).is_multiple_of(2) {
+                    1.0
+                } else {
+                    -1.0
+                },
+            )
+        })
 }
 
 /// The most fields a [`PolyMatrix`] has (the two-beam web model's six).
@@ -461,25 +471,16 @@ mod tests {
         for s in 1usize..(1 << n) {
             let r = s.count_ones() as usize - 1;
             let mut acc: Vec<C> = vec![];
-            let mut pos = 0;
-            for j in 0..n {
-                if s & (1 << j) != 0 {
-                    let sign = if (r + pos).is_multiple_of(2) {
-                        1.0
-                    } else {
-                        -1.0
-                    };
-                    let e = &d.entries[r * n + j].0;
-                    if !e.is_empty() {
-                        let p = mul(e, &minors[s & !(1 << j)]);
-                        if acc.len() < p.len() {
-                            acc.resize(p.len(), C::new(0.0, 0.0));
-                        }
-                        for (a, b) in acc.iter_mut().zip(&p) {
-                            *a += b * sign;
-                        }
+            for (j, sign) in expansion(s, n) {
+                let e = &d.entries[r * n + j].0;
+                if !e.is_empty() {
+                    let p = mul(e, &minors[s & !(1 << j)]);
+                    if acc.len() < p.len() {
+                        acc.resize(p.len(), C::new(0.0, 0.0));
                     }
-                    pos += 1;
+                    for (a, b) in acc.iter_mut().zip(&p) {
+                        *a += b * sign;
+                    }
                 }
             }
             minors[s] = acc;
