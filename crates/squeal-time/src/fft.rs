@@ -28,9 +28,10 @@ pub fn next_power_of_two(n: usize) -> usize {
 /// transforming many signals of that length.
 #[derive(Debug, Clone)]
 pub struct Fft {
-    /// `exp(∓2πi k/N)`, k < N/2.
-    twiddles: Vec<C>,
-    len: usize,
+    /// Every stage's factors one after the other, each stage's contiguous: for L = 2, 4,
+    /// … N, `w_{k N/L} = exp(∓2πi kN/L / N)`, k < L/2 (N − 1 in all). The values of the
+    /// table `exp(∓2πi k/N)` taken at stride N/L, so that the butterflies read them in order.
+    stages: Vec<C>,
 }
 
 impl Fft {
@@ -38,45 +39,72 @@ impl Fft {
     pub fn new(n: usize, inverse: bool) -> Self {
         debug_assert!(n.is_power_of_two());
         let sign = if inverse { 1.0 } else { -1.0 };
-        let twiddles = (0..n / 2)
-            .map(|k| {
-                let a = sign * 2.0 * PI * k as f64 / n as f64;
+        let mut stages = Vec::with_capacity(n.saturating_sub(1));
+        let mut len = 2;
+        while len <= n {
+            let stride = n / len;
+            stages.extend((0..len / 2).map(|k| {
+                let a = sign * 2.0 * PI * (k * stride) as f64 / n as f64;
                 C::new(a.cos(), a.sin())
-            })
-            .collect();
-        Self { twiddles, len: n }
+            }));
+            len *= 2;
+        }
+        Self { stages }
     }
 
-    /// In-place transform of `x` (of the planned length); no scaling.
+    /// In-place transform of `x` (of the planned length); no scaling. The whole complex
+    /// transform is the tests' (of this module and of the rail's Green's functions); the
+    /// spectra take [`RealFft::lines_of`].
+    #[cfg(test)]
     pub fn transform(&self, x: &mut [C]) {
         let n = x.len();
-        assert_eq!(n, self.len, "FFT of the planned length");
+        assert_eq!(n, self.stages.len() + 1, "FFT of the planned length");
         if n < 2 {
             return;
         }
-        // Bit reversal.
         let bits = n.trailing_zeros();
         for i in 0..n {
-            let j = i.reverse_bits() >> (usize::BITS - bits);
+            let j = bit_reversed(i, bits);
             if j > i {
                 x.swap(i, j);
             }
         }
-        let mut len = 2;
-        while len <= n {
+        self.butterflies(x);
+    }
+
+    /// The Cooley–Tukey stages on `x` in bit-reversed order (of the planned length, ≥ 2).
+    #[cfg(test)]
+    fn butterflies(&self, x: &mut [C]) {
+        self.stages_from(x, 2, 0);
+    }
+
+    /// [`Self::butterflies`] on `x` after its first stage (of length 2).
+    fn butterflies_after_first(&self, x: &mut [C]) {
+        self.stages_from(x, 4, 1);
+    }
+
+    /// The stages of length `len`, 2 `len`, … N on `x`, their factors from `offset` on.
+    fn stages_from(&self, x: &mut [C], mut len: usize, mut offset: usize) {
+        while len <= x.len() {
             let half = len / 2;
-            let stride = n / len;
-            for start in (0..n).step_by(len) {
-                for k in 0..half {
-                    let u = x[start + k];
-                    let v = x[start + k + half] * self.twiddles[k * stride];
-                    x[start + k] = u + v;
-                    x[start + k + half] = u - v;
+            let w = &self.stages[offset..offset + half];
+            for block in x.chunks_exact_mut(len) {
+                let (lo, hi) = block.split_at_mut(half);
+                for ((u, v), w) in lo.iter_mut().zip(hi.iter_mut()).zip(w) {
+                    let (a, b) = (*u, *v * *w);
+                    *u = a + b;
+                    *v = a - b;
                 }
             }
+            offset += half;
             len *= 2;
         }
     }
+}
+
+/// `i` with its lowest `bits` bits in reverse order (`bits` ≥ 1).
+fn bit_reversed(i: usize, bits: u32) -> usize {
+    i.reverse_bits() >> (usize::BITS - bits)
 }
 
 /// The forward transform of real signals of one length N (a power of two, at least 2):
@@ -105,21 +133,64 @@ impl RealFft {
         }
     }
 
-    /// The lines 0 … N/2 of the transform of `x` (of the planned length N), no scaling.
+    /// The planned length N.
+    pub fn size(&self) -> usize {
+        2 * (self.post.len() - 1)
+    }
+
+    /// The lines 0 … N/2 of the transform of `x` (of the planned length N), no scaling
+    /// (the tests'; the spectra take [`Self::lines_of`]).
+    #[cfg(test)]
     pub fn transform(&self, x: &[f64]) -> Vec<C> {
+        assert_eq!(x.len(), self.size(), "real FFT of the planned length");
+        let mut z = vec![C::new(0.0, 0.0); self.size() / 2];
+        let mut lines = Vec::with_capacity(self.post.len());
+        self.lines_of(|i| x[i], &mut z, |_, line| lines.push(line));
+        lines
+    }
+
+    /// `each(k, X_k)` for the lines k = 0 … N/2, in order, of the signal whose sample `i`
+    /// is `sample(i)` (i < N), transformed in `z` (N/2 long, any content): the signal is
+    /// packed straight into bit-reversed order and the lines are separated as they are
+    /// handed out, so that neither the signal nor its lines are stored. The same
+    /// operations as [`Self::transform`], so the same bits.
+    pub fn lines_of(
+        &self,
+        sample: impl Fn(usize) -> f64,
+        z: &mut [C],
+        mut each: impl FnMut(usize, C),
+    ) {
         let half = self.post.len() - 1;
-        assert_eq!(x.len(), 2 * half, "real FFT of the planned length");
-        let mut z: Vec<C> = x.chunks_exact(2).map(|p| C::new(p[0], p[1])).collect();
-        self.half.transform(&mut z);
-        (0..=half)
-            .map(|k| {
-                let zk = z[k % half];
-                let zc = z[(half - k) % half].conj();
-                let even = (zk + zc) * 0.5;
-                let odd = (zk - zc) * C::new(0.0, -0.5);
-                even + self.post[k] * odd
-            })
-            .collect()
+        assert_eq!(z.len(), half, "real FFT scratch of half the planned length");
+        if half == 1 {
+            z[0] = C::new(sample(0), sample(1));
+        } else {
+            // Packed in bit-reversed order with the first stage done on the way: its
+            // butterflies pair the samples j and j + N/4 (the factor is 1, so the product
+            // is the value itself, to the sign of a zero).
+            let bits = half.trailing_zeros();
+            let quarter = half / 2;
+            for (m, pair) in z.chunks_exact_mut(2).enumerate() {
+                let j = bit_reversed(2 * m, bits);
+                let a = C::new(sample(2 * j), sample(2 * j + 1));
+                let b = C::new(sample(2 * (j + quarter)), sample(2 * (j + quarter) + 1));
+                pair[0] = a + b;
+                pair[1] = a - b;
+            }
+            self.half.butterflies_after_first(z);
+        }
+        // X_k from Z_k and Z*_{N/2−k}, Z_{N/2} being Z_0.
+        let line = |zk: C, zc: C, post: &C| {
+            let zc = zc.conj();
+            let even = (zk + zc) * 0.5;
+            let odd = (zk - zc) * C::new(0.0, -0.5);
+            even + post * odd
+        };
+        each(0, line(z[0], z[0], &self.post[0]));
+        for k in 1..half {
+            each(k, line(z[k], z[half - k], &self.post[k]));
+        }
+        each(half, line(z[0], z[0], &self.post[half]));
     }
 }
 
@@ -187,6 +258,30 @@ mod tests {
                     "n {n}, line {k}: {a} vs {b}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn fused_real_transform_is_the_packed_complex_one_bit_for_bit() {
+        // `lines_of` packs in bit-reversed order, does the first stage on the way and
+        // separates without storing: the same operations as packing, `Fft::transform` and
+        // separating (Press et al. 12.3.2), so the same values (== also equates ±0).
+        for n in [2usize, 4, 8, 64, 16384] {
+            let x: Vec<f64> = (0..n)
+                .map(|k| (0.37 * k as f64).sin() + 0.2 * (2.9 * k as f64).cos() - 0.05)
+                .collect();
+            let half = n / 2;
+            let mut z: Vec<C> = x.chunks_exact(2).map(|p| C::new(p[0], p[1])).collect();
+            Fft::new(half, false).transform(&mut z);
+            let reference: Vec<C> = (0..=half)
+                .map(|k| {
+                    let zk = z[k % half];
+                    let zc = z[(half - k) % half].conj();
+                    let a = -2.0 * PI * k as f64 / n as f64;
+                    (zk + zc) * 0.5 + C::new(a.cos(), a.sin()) * ((zk - zc) * C::new(0.0, -0.5))
+                })
+                .collect();
+            assert_eq!(RealFft::new(n).transform(&x), reference, "n {n}");
         }
     }
 

@@ -50,14 +50,15 @@
 use crate::a_weighting::a_weighting_db;
 use crate::error::{Result, check_range, invalid};
 use crate::simulation::Simulation;
-use crate::spectrum::Spectrum;
+use crate::spectrum::{line_frequencies, mean_square_lines};
 use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use wheel_modal::Mode;
 
-/// Modal spectra computed at once (in parallel) by [`Simulation::sound`].
+/// Modal spectra (their mean squares per line, as [`Spectrum::of`](crate::Spectrum::of))
+/// computed at once (in parallel) by [`Simulation::sound`].
 const SPECTRA_PER_BLOCK: usize = 32;
 
 /// Reference sound power, W.
@@ -302,14 +303,13 @@ impl Simulation {
         // The modal spectra of a block on all threads, summed in mode order: the same sums
         // whatever the number of threads, and a bounded number of spectra held at once.
         for block in radiating.chunks(SPECTRA_PER_BLOCK) {
-            let spectra: Vec<Spectrum> = block
+            let spectra: Vec<Vec<f64>> = block
                 .par_iter()
-                .map(|&m| Spectrum::of(&self.modal_window.velocity[m], dt))
+                .map(|&m| mean_square_lines(&self.modal_window.velocity[m]))
                 .collect();
-            for (&m, s) in block.iter().zip(&spectra) {
+            for (&m, mean_square) in block.iter().zip(&spectra) {
                 if lines.is_empty() {
-                    lines = s
-                        .frequency_hz
+                    lines = line_frequencies(self.modal_window.velocity[m].len(), dt)
                         .iter()
                         .map(|&f| SoundLine {
                             frequency_hz: f,
@@ -331,7 +331,7 @@ impl Simulation {
                 }
                 let (aa, ar, c) = amps[m];
                 let mut power = 0.0;
-                for ((line, ms), (fa, fr)) in lines.iter_mut().zip(&s.mean_square).zip(&factors) {
+                for ((line, ms), (fa, fr)) in lines.iter_mut().zip(mean_square).zip(&factors) {
                     let wa = fa * c * aa * aa * ms;
                     let wr = fr * c * ar * ar * ms;
                     line.axial_power_w += wa;

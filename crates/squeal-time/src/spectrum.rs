@@ -15,6 +15,7 @@
 
 use crate::fft::{RealFft, next_power_of_two};
 use crate::simulation::Simulation;
+use num_complex::Complex64;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
@@ -40,27 +41,10 @@ impl Spectrum {
     /// The window and the FFT's twiddle factors of each data length are computed once per
     /// thread ([`Plan`]): the many modal spectra of one simulation share them.
     pub fn of(x: &[f64], dt: f64) -> Self {
-        let len = x.len();
-        let (lines, sw, n) = Plan::with(len, |p| {
-            let mut buf = vec![0.0; p.fft_len];
-            for (b, (v, w)) in buf.iter_mut().zip(x.iter().zip(&p.window)) {
-                *b = v * w;
-            }
-            (p.fft.transform(&buf), p.sum_w2, p.fft_len)
-        });
-        let norm = n as f64 * sw;
-        let mean_square = lines
-            .iter()
-            .enumerate()
-            .map(|(k, line)| {
-                let c = if k == 0 || k == n / 2 { 1.0 } else { 2.0 };
-                c * line.norm_sqr() / norm
-            })
-            .collect();
         Self {
-            frequency_hz: (0..=n / 2).map(|k| k as f64 / (n as f64 * dt)).collect(),
-            mean_square,
-            bin_hz: 1.0 / (len.max(1) as f64 * dt),
+            frequency_hz: line_frequencies(x.len(), dt),
+            mean_square: mean_square_lines(x),
+            bin_hz: 1.0 / (x.len().max(1) as f64 * dt),
         }
     }
 
@@ -103,6 +87,29 @@ impl Spectrum {
     }
 }
 
+/// The line frequencies of [`Spectrum::of`] for `len` samples every `dt` s, Hz.
+pub(crate) fn line_frequencies(len: usize, dt: f64) -> Vec<f64> {
+    let n = next_power_of_two(len.max(2));
+    (0..=n / 2).map(|k| k as f64 / (n as f64 * dt)).collect()
+}
+
+/// The mean square per line of [`Spectrum::of`] of `x`: the window applied as the signal
+/// is packed for the FFT, each line squared as it is separated, into one vector.
+pub(crate) fn mean_square_lines(x: &[f64]) -> Vec<f64> {
+    Plan::with(x.len(), |p| {
+        let n = p.fft.size();
+        let norm = n as f64 * p.sum_w2;
+        let mut mean_square = Vec::with_capacity(n / 2 + 1);
+        let window = &p.window;
+        let sample = |i: usize| if i < x.len() { x[i] * window[i] } else { 0.0 };
+        p.fft.lines_of(sample, &mut p.scratch, |k, line| {
+            let c = if k == 0 || k == n / 2 { 1.0 } else { 2.0 };
+            mean_square.push(c * line.norm_sqr() / norm);
+        });
+        mean_square
+    })
+}
+
 fn hann(i: usize, len: usize) -> f64 {
     if len < 2 {
         return 1.0;
@@ -110,14 +117,14 @@ fn hann(i: usize, len: usize) -> f64 {
     0.5 * (1.0 - (2.0 * PI * i as f64 / (len - 1) as f64).cos())
 }
 
-/// The Hann window of one data length, its Σw², and the real-input FFT of the padded
-/// length.
+/// The Hann window of one data length, its Σw², the real-input FFT of the padded length
+/// and its scratch (half the padded length, reused by every transform on the thread).
 struct Plan {
     len: usize,
     window: Vec<f64>,
     sum_w2: f64,
-    fft_len: usize,
     fft: RealFft,
+    scratch: Vec<Complex64>,
 }
 
 /// Plans kept per thread (the data lengths of one simulation: the analysis window, the
@@ -137,14 +144,14 @@ impl Plan {
             len,
             window,
             sum_w2,
-            fft_len,
             fft: RealFft::new(fft_len),
+            scratch: vec![Complex64::new(0.0, 0.0); fft_len / 2],
         }
     }
 
     /// `f` on this thread's plan for data length `len` (made on first use; the oldest of
     /// [`PLANS_KEPT`] dropped).
-    fn with<R>(len: usize, f: impl FnOnce(&Plan) -> R) -> R {
+    fn with<R>(len: usize, f: impl FnOnce(&mut Plan) -> R) -> R {
         PLANS.with(|plans| {
             let mut plans = plans.borrow_mut();
             let i = match plans.iter().position(|p| p.len == len) {
@@ -157,7 +164,7 @@ impl Plan {
                     plans.len() - 1
                 }
             };
-            f(&plans[i])
+            f(&mut plans[i])
         })
     }
 }
