@@ -79,11 +79,13 @@ impl Fft {
     }
 
     /// [`Self::butterflies`] on `x` after its first stage (of length 2).
+    #[inline(always)]
     fn butterflies_after_first(&self, x: &mut [C]) {
         self.stages_from(x, 4, 1);
     }
 
     /// The stages of length `len`, 2 `len`, … N on `x`, their factors from `offset` on.
+    #[inline(always)]
     fn stages_from(&self, x: &mut [C], mut len: usize, mut offset: usize) {
         while len <= x.len() {
             let half = len / 2;
@@ -154,12 +156,18 @@ impl RealFft {
     /// packed straight into bit-reversed order and the lines are separated as they are
     /// handed out, so that neither the signal nor its lines are stored. The same
     /// operations as [`Self::transform`], so the same bits.
-    pub fn lines_of(
-        &self,
-        sample: impl Fn(usize) -> f64,
-        z: &mut [C],
-        mut each: impl FnMut(usize, C),
-    ) {
+    pub fn lines_of(&self, sample: impl Fn(usize) -> f64, z: &mut [C], each: impl FnMut(usize, C)) {
+        // Compiled for AVX2 where the CPU has it (two complex butterflies per register):
+        // the same operations (no fused multiply-add), so the same bits.
+        match pulp::x86::V3::try_new() {
+            Some(simd) => simd.vectorize(|| self.lines(sample, z, each)),
+            None => self.lines(sample, z, each),
+        }
+    }
+
+    /// [`Self::lines_of`]'s work, inlined into its AVX2 and plain versions.
+    #[inline(always)]
+    fn lines(&self, sample: impl Fn(usize) -> f64, z: &mut [C], mut each: impl FnMut(usize, C)) {
         let half = self.post.len() - 1;
         assert_eq!(z.len(), half, "real FFT scratch of half the planned length");
         if half == 1 {
