@@ -1,14 +1,20 @@
-//! The discrete Fourier transform (radix-2, in place), for the rail's Green's functions and
-//! the spectra of the simulated signals.
+//! The discrete Fourier transform (radix-2, in place), for the spectra of the simulated
+//! signals (and, in the tests, the rail's Green's functions).
 //!
 //! `X_m = Σ_k x_k exp(∓2πi mk/N)` (forward: minus sign; inverse: plus sign, no 1/N), by the
 //! iterative Cooley–Tukey algorithm with bit-reversed input order (Cooley & Tukey, Math.
 //! Comp. 19, 1965; e.g. Press et al., Numerical Recipes, 3rd ed., 2007, sect. 12.2). Twiddle
 //! factors are computed directly (`cos`, `sin` of exact multiples), not by recurrence, so the
-//! round-off stays at O(ε log N); they are tabulated once per length in an [`Fft`] for the
-//! longest stage, `w_k = exp(∓2πi k/N)`, and stage `L` takes `w_{k N/L}`: the argument
-//! `2π (k N/L)/N` is the stage's own `2π k/L` scaled by a power of two, so every factor is
-//! bit-identical to computing it per stage. Lengths must be powers of two; the callers pad.
+//! round-off stays at O(ε log N); they are tabulated once per length in an [`Fft`], stage by
+//! stage (each stage's factors contiguous, read in order by its butterflies): stage `L`
+//! takes `w_{k N/L}` of `w_k = exp(∓2πi k/N)`, whose argument `2π (k N/L)/N` is the stage's
+//! own `2π k/L` scaled by a power of two, so every factor is bit-identical to computing it
+//! per stage. Lengths must be powers of two; the callers pad.
+//!
+//! The spectra take [`RealFft::lines_of`]: the signal packed straight into bit-reversed
+//! order with the first stage on the way, the lines handed out as they are separated,
+//! compiled for AVX2 where the CPU has it (without fused multiply-adds: the same rounding
+//! as the plain path, tested bit for bit against packing, `Fft::transform` and separating).
 //!
 //! A real signal of N samples goes through [`RealFft`]: its even and odd samples packed as
 //! one complex signal of N/2, transformed, and separated (Press et al., Numerical Recipes,
@@ -155,7 +161,7 @@ impl RealFft {
     /// is `sample(i)` (i < N), transformed in `z` (N/2 long, any content): the signal is
     /// packed straight into bit-reversed order and the lines are separated as they are
     /// handed out, so that neither the signal nor its lines are stored. The same
-    /// operations as [`Self::transform`], so the same bits.
+    /// operations as packing, the complex transform and separating, so the same bits.
     pub fn lines_of(&self, sample: impl Fn(usize) -> f64, z: &mut [C], each: impl FnMut(usize, C)) {
         // Compiled for AVX2 where the CPU has it (two complex butterflies per register):
         // the same operations (no fused multiply-add), so the same bits.

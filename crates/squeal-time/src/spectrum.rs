@@ -39,7 +39,7 @@ pub struct Spectrum {
 impl Spectrum {
     /// Hann-windowed spectrum of `x` sampled every `dt` s, zero-padded to a power of two.
     /// The window and the FFT's twiddle factors of each data length are computed once per
-    /// thread ([`Plan`]): the many modal spectra of one simulation share them.
+    /// thread (`Plan`): the many modal spectra of one simulation share them.
     pub fn of(x: &[f64], dt: f64) -> Self {
         Self {
             frequency_hz: line_frequencies(x.len(), dt),
