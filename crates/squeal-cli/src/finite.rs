@@ -33,7 +33,25 @@ pub fn check_csv(text: &str) -> Result<(), String> {
 
 /// [`check_csv`] of rows without their header (whose column names are `header`), the first
 /// of them row `first_row` (0-based) of the file: one piece of a CSV file written in pieces.
+///
+/// Every cell it refuses holds an `N` or an `i`, so text with neither byte is passed
+/// without splitting it into cells: a time history's 30 MB of finite numbers (digits, `.`,
+/// `-`, `e`) are one scan in blocks the compiler vectorises.
 pub fn check_csv_rows(header: &[&str], rows: &str, first_row: usize) -> Result<(), String> {
+    let may_hold_non_finite = rows.as_bytes().chunks(256).any(|block| {
+        block
+            .iter()
+            .fold(false, |seen, &b| seen | (b == b'N') | (b == b'i'))
+    });
+    if may_hold_non_finite {
+        check_cells(header, rows, first_row)
+    } else {
+        Ok(())
+    }
+}
+
+/// [`check_csv_rows`] cell by cell.
+fn check_cells(header: &[&str], rows: &str, first_row: usize) -> Result<(), String> {
     for (row, line) in rows.lines().enumerate() {
         let row = first_row + row;
         for (col, cell) in line.split(',').enumerate() {
@@ -315,5 +333,29 @@ mod tests {
         assert!(e.contains("column x: -inf"), "{e}");
         // Text that merely contains the letters is not a number.
         assert_eq!(check_csv("name\ninflow\nNaNa\n"), Ok(()));
+    }
+
+    #[test]
+    fn the_byte_scan_refuses_what_the_cells_refuse() {
+        // Rows of numbers with a non-finite cell at every position of a 256-byte block and
+        // across blocks, and rows with only the letters: the scan and the cell-by-cell check
+        // give the same answer (the same message).
+        let header = ["a", "b", "c"];
+        let row = "1.25e-3,-4e2,7.5e0\n";
+        for bad in ["NaN", "-NaN", "inf", "-inf", "+inf", "info", "Nx"] {
+            for at in 0..40 {
+                let mut rows = row.repeat(at);
+                rows.push_str(&format!("1e0,{bad},2e0\n"));
+                rows.push_str(&row.repeat(3));
+                assert_eq!(
+                    check_csv_rows(&header, &rows, 5),
+                    check_cells(&header, &rows, 5),
+                    "{bad} after {at} rows"
+                );
+            }
+        }
+        let e = check_csv_rows(&header, &format!("{}inf,1e0,2e0\n", row.repeat(30)), 0);
+        assert!(e.unwrap_err().contains("row 31 (line 32), column a: inf"));
+        assert_eq!(check_csv_rows(&header, &row.repeat(1000), 0), Ok(()));
     }
 }

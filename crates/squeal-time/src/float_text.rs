@@ -21,44 +21,89 @@ pub fn push_lower_exp(out: &mut Vec<u8>, v: f64) {
     }
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v).as_bytes();
-    let (negative, text) = match text.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, text),
-    };
-    let (mantissa, exponent) = match text.iter().position(|&b| b == b'e') {
-        Some(i) => (&text[..i], parse_exponent(&text[i + 1..])),
-        None => (text, 0),
-    };
-    // The mantissa's digits without the point, and how many stood before it.
-    let mut digits = [0u8; 32];
-    let (mut len, mut before_point) = (0usize, None);
-    for &b in mantissa {
-        if b == b'.' {
-            before_point = Some(len);
-        } else {
-            digits[len] = b;
-            len += 1;
+    // Laid out in a stack buffer and appended at once.
+    let mut laid = Laid::default();
+    let text = match text.split_first() {
+        Some((b'-', rest)) => {
+            laid.push(b'-');
+            rest
         }
+        _ => text,
+    };
+    let (leading, rest, exponent) = match text.iter().position(|&b| b == b'e') {
+        // `1.234e-7`, `5e22`: the mantissa is already `{:e}`'s; only the exponent differs
+        // (`e+22`, `e-07` are written `e22`, `e-7`).
+        Some(e) => {
+            let fraction = text[..e].get(2..).unwrap_or_default();
+            (text[0], fraction, parse_exponent(&text[e + 1..]))
+        }
+        // `123.45`, `0.00123`, `12300000.0`: the digits after the leading zeros.
+        None => {
+            let point = text.iter().position(|&b| b == b'.').unwrap_or(text.len());
+            let (int, fraction) = (&text[..point], text.get(point + 1..).unwrap_or_default());
+            if int == b"0" {
+                let zeros = fraction.iter().take_while(|&&d| d == b'0').count();
+                let digits = &fraction[zeros..];
+                (digits[0], &digits[1..], -(zeros as i32) - 1)
+            } else {
+                laid.finish(int[0], &int[1..], fraction, point as i32 - 1, out);
+                return;
+            }
+        }
+    };
+    laid.finish(leading, rest, &[], exponent, out);
+}
+
+/// A number's text being laid out (at most 25 bytes: sign, 17 digits, point, `e-324`).
+#[derive(Default)]
+struct Laid {
+    bytes: [u8; 32],
+    len: usize,
+}
+
+impl Laid {
+    fn push(&mut self, b: u8) {
+        self.bytes[self.len] = b;
+        self.len += 1;
     }
-    let before_point = before_point.unwrap_or(len) as i32;
-    let lead = digits[..len].iter().take_while(|&&d| d == b'0').count();
-    let trail = digits[lead..len]
-        .iter()
-        .rev()
-        .take_while(|&&d| d == b'0')
-        .count();
-    let significant = &digits[lead..len - trail];
-    let decimal_exponent = exponent + before_point - 1 - lead as i32;
-    if negative {
-        out.push(b'-');
+
+    fn extend(&mut self, bytes: &[u8]) {
+        self.bytes[self.len..self.len + bytes.len()].copy_from_slice(bytes);
+        self.len += bytes.len();
     }
-    out.push(significant[0]);
-    if significant.len() > 1 {
-        out.push(b'.');
-        out.extend_from_slice(&significant[1..]);
+
+    /// Ends the text with the digit `leading`, the point and the digits `first` then
+    /// `second` without their trailing zeros (no point if none is left), `e` and the
+    /// `exponent`, and appends it to `out`.
+    fn finish(
+        mut self,
+        leading: u8,
+        first: &[u8],
+        second: &[u8],
+        exponent: i32,
+        out: &mut Vec<u8>,
+    ) {
+        let trim = |d: &[u8]| d.len() - d.iter().rev().take_while(|&&b| b == b'0').count();
+        let second = &second[..trim(second)];
+        let first = if second.is_empty() {
+            &first[..trim(first)]
+        } else {
+            first
+        };
+        self.push(leading);
+        if !first.is_empty() || !second.is_empty() {
+            self.push(b'.');
+            self.extend(first);
+            self.extend(second);
+        }
+        self.push(b'e');
+        self.extend(itoa(exponent, &mut [0u8; 8]));
+        // The whole buffer in a few vector moves (not a call to `memcpy` for a few bytes),
+        // the bytes past the text cut.
+        let len = out.len() + self.len;
+        out.extend_from_slice(&self.bytes);
+        out.truncate(len);
     }
-    out.push(b'e');
-    out.extend_from_slice(itoa(decimal_exponent, &mut [0u8; 8]));
 }
 
 /// Whether the exact decimal expansion of `v` (finite, not zero) may have at most 18
