@@ -36,13 +36,16 @@ pub fn check_csv(text: &str) -> Result<(), String> {
 ///
 /// Every cell it refuses holds an `N` or an `i`, so text with neither byte is passed
 /// without splitting it into cells: a time history's 30 MB of finite numbers (digits, `.`,
-/// `-`, `e`) are one scan in blocks the compiler vectorises.
+/// `-`, `e`) are one scan in 64-byte blocks the compiler vectorises.
 pub fn check_csv_rows(header: &[&str], rows: &str, first_row: usize) -> Result<(), String> {
-    let may_hold_non_finite = rows.as_bytes().chunks(256).any(|block| {
-        block
-            .iter()
-            .fold(false, |seen, &b| seen | (b == b'N') | (b == b'i'))
-    });
+    let marked = |block: &[u8]| {
+        block.iter().fold(0u8, |seen, &b| {
+            seen | u8::from(b == b'N') | u8::from(b == b'i')
+        }) != 0
+    };
+    let blocks = rows.as_bytes().chunks_exact(64);
+    let rest = blocks.remainder();
+    let may_hold_non_finite = blocks.into_iter().any(marked) || marked(rest);
     if may_hold_non_finite {
         check_cells(header, rows, first_row)
     } else {
