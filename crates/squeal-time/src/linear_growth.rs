@@ -11,8 +11,8 @@
 //! Hankel matrix `Y[k][j] = x_{k+j}` of L + 1 columns (pencil parameter L = N/3); its right
 //! singular vectors of the M singular values above `RANK_TOLERANCE` of the largest, V, span
 //! the Vandermonde rows `(1, z_i, …, z_i^L)`, so the eigenvalues of `V₁⁺V₂` (V without its
-//! last, first row) are the z_i. The amplitudes c_i follow by least squares; the pole
-//! `s_i = ln z_i / Δt` gives the growth rate Re s (1/s) and the frequency Im s / 2π (Hz).
+//! last, first row) are the z_i. The amplitudes c_i follow by least squares (real, over the
+//! conjugate pairs); the pole `s_i = ln z_i / Δt` gives the growth rate Re s (1/s) and the frequency Im s / 2π (Hz).
 //!
 //! # Assumptions
 //! The wheel's vibration is the sum of its modal velocities, and in the linear phase each
@@ -80,17 +80,61 @@ pub fn matrix_pencil(x: &[f64], dt: f64, max_poles: usize) -> Vec<FittedPole> {
     let Ok(z) = a.eigenvalues() else {
         return Vec::new();
     };
-    let vandermonde = Mat::<C>::from_fn(n, z.len(), |k, i| z[i].powu(k as u32));
-    let rhs = Mat::<C>::from_fn(n, 1, |k, _| C::new(x[k], 0.0));
-    let c = vandermonde.qr().solve_lstsq(&rhs);
+    let c = amplitudes(x, &z);
     z.iter()
-        .enumerate()
-        .filter(|(_, z)| z.norm() > 0.0)
-        .map(|(i, z)| FittedPole {
+        .zip(c)
+        .filter(|(z, _)| z.norm() > 0.0)
+        .map(|(z, amplitude)| FittedPole {
             s: z.ln() / dt,
-            amplitude: c[(i, 0)],
+            amplitude,
         })
         .collect()
+}
+
+/// The amplitudes `c_i` of `x_k = Σ c_i z_i^k` by least squares, in real arithmetic: `x` is
+/// real and the eigenvalues of the real `V₁⁺V₂` come in exact conjugate pairs, whose
+/// amplitudes are then conjugate (the complex least squares is unchanged by conjugating
+/// it), so a pair `c z^k + c̄ z̄^k = a Re z^k + b Im z^k` is two real columns with
+/// `c = (a − ib)/2`, a real pole one. The same minimiser as the complex Vandermonde's, to
+/// round-off, at a quarter of its arithmetic. A complex `z` without its conjugate in `z`
+/// (not seen; faer's real Schur form gives the pairs exactly) is fitted the same way.
+fn amplitudes(x: &[f64], z: &[C]) -> Vec<C> {
+    let n = x.len();
+    let partner = |i: usize| (z[i].im < 0.0).then(|| z.iter().position(|w| *w == z[i].conj()))?;
+    let kept: Vec<usize> = (0..z.len()).filter(|&i| partner(i).is_none()).collect();
+    let width = |i: usize| if z[i].im == 0.0 { 1 } else { 2 };
+    let mut columns = Mat::<f64>::zeros(n, kept.iter().map(|&i| width(i)).sum());
+    let mut col = 0;
+    for &i in &kept {
+        // z^k by recurrence: each power one complex product from the last.
+        let mut power = C::new(1.0, 0.0);
+        for k in 0..n {
+            columns[(k, col)] = power.re;
+            if width(i) == 2 {
+                columns[(k, col + 1)] = power.im;
+            }
+            power *= z[i];
+        }
+        col += width(i);
+    }
+    let rhs = Mat::<f64>::from_fn(n, 1, |k, _| x[k]);
+    let solution = columns.qr().solve_lstsq(&rhs);
+    let mut c = vec![C::new(0.0, 0.0); z.len()];
+    col = 0;
+    for &i in &kept {
+        c[i] = if width(i) == 1 {
+            C::new(solution[(col, 0)], 0.0)
+        } else {
+            C::new(solution[(col, 0)], -solution[(col + 1, 0)]) / 2.0
+        };
+        col += width(i);
+    }
+    for i in 0..z.len() {
+        if let Some(j) = partner(i) {
+            c[i] = c[j].conj();
+        }
+    }
+    c
 }
 
 /// The singular values (falling) and right singular vectors of `y` (rows ≥ columns), without
@@ -230,6 +274,48 @@ mod tests {
             assert!((p.s.im / (2.0 * PI) - f).abs() < 1e-6, "{} vs {f}", p.s.im);
             assert!((2.0 * p.amplitude.norm() / a - 1.0).abs() < 1e-6);
         }
+    }
+
+    #[test]
+    fn real_amplitudes_are_those_of_the_complex_least_squares() {
+        // Case 0's decimated modal records (as `linear_tones` forms them) and their pencil's
+        // poles: the real least squares over conjugate pairs gives the amplitudes of the
+        // complex Vandermonde least squares (the pencil's former route, its columns z^k by
+        // `powu`), to round-off relative to the record's largest amplitude.
+        let sim = crate::test_case0::simulation();
+        let w = &sim.initial_modal_window;
+        let mut worst = 0f64;
+        for v in w.velocity.iter().step_by(3) {
+            let x: Vec<f64> = v.iter().step_by(8).copied().collect();
+            if x.iter().all(|v| *v == 0.0) {
+                continue;
+            }
+            let (n, l) = (x.len(), x.len() / 3);
+            let y = Mat::<f64>::from_fn(n - l, l + 1, |k, j| x[k + j]);
+            let (sv, v) = right_singular(&y).unwrap();
+            let m = sv
+                .iter()
+                .take_while(|s| **s > RANK_TOLERANCE * sv[0])
+                .count();
+            let m = m.min(MAX_POLES).min(l);
+            let v1 = Mat::<f64>::from_fn(l, m, |i, j| v[(i, j)]);
+            let v2 = Mat::<f64>::from_fn(l, m, |i, j| v[(i + 1, j)]);
+            let z = v1.qr().solve_lstsq(&v2).eigenvalues().unwrap();
+            let vandermonde = Mat::<C>::from_fn(n, z.len(), |k, i| z[i].powu(k as u32));
+            let rhs = Mat::<C>::from_fn(n, 1, |k, _| C::new(x[k], 0.0));
+            let reference = vandermonde.qr().solve_lstsq(&rhs);
+            let c = amplitudes(&x, &z);
+            let scale = (0..z.len())
+                .map(|i| reference[(i, 0)].norm())
+                .fold(0.0, f64::max);
+            for (i, c) in c.iter().enumerate() {
+                worst = worst.max((c - reference[(i, 0)]).norm() / scale);
+            }
+        }
+        assert!(
+            worst < 1e-9,
+            "largest difference {worst:e} of the largest amplitude"
+        );
     }
 
     #[test]
