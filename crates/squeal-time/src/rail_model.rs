@@ -42,26 +42,48 @@ fn foh_weights(a: C, h: f64) -> (C, C, C) {
     (e, g0 - g2 / h, g2 / h)
 }
 
-/// One pole of one group, for all inputs of the group.
+/// The poles of one group of DOFs as a structure of arrays: every quantity is a row over
+/// the group's poles (complex ones split into real and imaginary rows), so the per-pole
+/// arithmetic runs across poles in contiguous rows (vectorised), with each pole's sums formed
+/// in the same order as a per-pole loop would (the same bits).
 #[derive(Debug, Clone)]
-struct PoleState {
+struct PoleGroup {
     dofs: Vec<usize>,
-    /// 2 for a conjugate pair (the partner's contribution is the conjugate), 1 otherwise.
-    factor: f64,
-    e: C,
-    w0: C,
-    w1: C,
-    /// R_p (b×b, row-major) and R_p a_p.
-    r: Vec<C>,
-    ra: Vec<C>,
-    x: Vec<C>,
-    x_pred: Vec<C>,
+    /// Per pole: 2 for a conjugate pair (the partner's contribution is the conjugate), 1
+    /// otherwise.
+    factor: Vec<f64>,
+    e: Parts,
+    w0: Parts,
+    w1: Parts,
+    /// R_p and R_p a_p, entry (i, j) of the b×b matrices at rows i b + j.
+    r: Vec<Parts>,
+    ra: Vec<Parts>,
+    /// The states x and x_pred of input j at row j.
+    x: Vec<Parts>,
+    x_pred: Vec<Parts>,
+    /// Scratch rows of `predict`: the pole's displacement and velocity sums.
+    su: Vec<f64>,
+    sv: Vec<f64>,
+}
+
+/// A row of complex numbers over the poles, split into its real and imaginary parts.
+#[derive(Debug, Clone)]
+struct Parts {
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl Parts {
+    fn new(values: impl Iterator<Item = C>) -> Self {
+        let (re, im) = values.map(|v| (v.re, v.im)).unzip();
+        Self { re, im }
+    }
 }
 
 /// The discrete-time rail: states, and the response to the current step's force.
 #[derive(Debug, Clone)]
 pub(crate) struct RailStepper {
-    poles: Vec<PoleState>,
+    groups: Vec<PoleGroup>,
     /// Displacement and velocity at the end of a step per unit force at the end of the step.
     pub u0: [[f64; 6]; 6],
     pub v0: [[f64; 6]; 6],
@@ -73,34 +95,49 @@ impl RailStepper {
     pub(crate) fn new(fit: &RailFit, h: f64) -> Self {
         let mut u0 = [[0.0; 6]; 6];
         let mut v0 = fit.feedthrough();
-        let mut poles = Vec::new();
+        let mut groups = Vec::new();
         for g in fit.groups() {
+            let b = g.dofs().len();
+            let n = g.poles().len();
+            let weights: Vec<(C, C, C)> = g.poles().iter().map(|p| foh_weights(p.a, h)).collect();
+            let factor: Vec<f64> = g
+                .poles()
+                .iter()
+                .map(|p| if p.pair { 2.0 } else { 1.0 })
+                .collect();
+            let residues: Vec<Vec<Vec<C>>> = (0..n).map(|p| g.residue(p)).collect();
             for (p, pole) in g.poles().iter().enumerate() {
-                let (e, w0, w1) = foh_weights(pole.a, h);
-                let r = g.residue(p);
-                let f = if pole.pair { 2.0 } else { 1.0 };
+                let (f, r, w1) = (factor[p], &residues[p], weights[p].2);
                 for (i, &di) in g.dofs().iter().enumerate() {
                     for (j, &dj) in g.dofs().iter().enumerate() {
                         u0[di][dj] += f * (r[i][j] * w1).re;
                         v0[di][dj] += f * (r[i][j] * pole.a * w1).re;
                     }
                 }
-                let b = g.dofs().len();
-                poles.push(PoleState {
-                    dofs: g.dofs().to_vec(),
-                    factor: f,
-                    e,
-                    w0,
-                    w1,
-                    r: r.iter().flatten().copied().collect(),
-                    ra: r.iter().flatten().map(|v| v * pole.a).collect(),
-                    x: vec![C::new(0.0, 0.0); b],
-                    x_pred: vec![C::new(0.0, 0.0); b],
-                });
             }
+            let entry = |k: usize, times_a: bool| {
+                Parts::new(g.poles().iter().zip(&residues).map(move |(pole, r)| {
+                    let v = r[k / b][k % b];
+                    if times_a { v * pole.a } else { v }
+                }))
+            };
+            let zeros = || Parts::new((0..n).map(|_| C::new(0.0, 0.0)));
+            groups.push(PoleGroup {
+                dofs: g.dofs().to_vec(),
+                factor,
+                e: Parts::new(weights.iter().map(|w| w.0)),
+                w0: Parts::new(weights.iter().map(|w| w.1)),
+                w1: Parts::new(weights.iter().map(|w| w.2)),
+                r: (0..b * b).map(|k| entry(k, false)).collect(),
+                ra: (0..b * b).map(|k| entry(k, true)).collect(),
+                x: (0..b).map(|_| zeros()).collect(),
+                x_pred: (0..b).map(|_| zeros()).collect(),
+                su: vec![0.0; n],
+                sv: vec![0.0; n],
+            });
         }
         Self {
-            poles,
+            groups,
             u0,
             v0,
             r_prev: [0.0; 6],
@@ -112,22 +149,44 @@ impl RailStepper {
     pub fn predict(&mut self) -> ([f64; 6], [f64; 6]) {
         let mut u = [0.0; 6];
         let mut v = [0.0; 6];
-        for p in &mut self.poles {
-            let b = p.dofs.len();
-            for j in 0..b {
-                p.x_pred[j] = p.e * p.x[j] + p.w0 * self.r_prev[p.dofs[j]];
+        for g in &mut self.groups {
+            let (e, w0) = (&g.e, &g.w0);
+            for ((xp, x), &dof) in g.x_pred.iter_mut().zip(&g.x).zip(&g.dofs) {
+                // `e x + w0 r`, complex times complex plus complex times real, written out
+                // as num_complex forms it.
+                let r = self.r_prev[dof];
+                let n = xp.re.len();
+                let (xpr, xpi, xr, xi) = (&mut xp.re[..n], &mut xp.im[..n], &x.re[..n], &x.im[..n]);
+                let (er, ei, w0r, w0i) = (&e.re[..n], &e.im[..n], &w0.re[..n], &w0.im[..n]);
+                for k in 0..n {
+                    let (xr, xi) = (xr[k], xi[k]);
+                    xpr[k] = (er[k] * xr - ei[k] * xi) + w0r[k] * r;
+                    xpi[k] = (er[k] * xi + ei[k] * xr) + w0i[k] * r;
+                }
             }
             // Only the real parts are used: `(R x).re = Σ R.re x.re − R.im x.im`, the same
             // operations and order as the real part of the complex sum (the same bits), at
-            // half its products.
-            for (i, (r, ra)) in p.r.chunks_exact(b).zip(p.ra.chunks_exact(b)).enumerate() {
-                let (mut su, mut sv) = (0.0, 0.0);
-                for ((r, ra), x) in r.iter().zip(ra).zip(&p.x_pred) {
-                    su += r.re * x.re - r.im * x.im;
-                    sv += ra.re * x.re - ra.im * x.im;
+            // half its products; the sums over the inputs j per pole, across the poles.
+            let b = g.dofs.len();
+            let n = g.su.len();
+            for (i, &dof) in g.dofs.iter().enumerate() {
+                g.su.fill(0.0);
+                g.sv.fill(0.0);
+                for (j, xp) in g.x_pred.iter().enumerate() {
+                    let (r, ra) = (&g.r[i * b + j], &g.ra[i * b + j]);
+                    let (su, sv) = (&mut g.su[..n], &mut g.sv[..n]);
+                    let (xr, xi) = (&xp.re[..n], &xp.im[..n]);
+                    let (rr, ri, rar, rai) = (&r.re[..n], &r.im[..n], &ra.re[..n], &ra.im[..n]);
+                    for k in 0..n {
+                        su[k] += rr[k] * xr[k] - ri[k] * xi[k];
+                        sv[k] += rar[k] * xr[k] - rai[k] * xi[k];
+                    }
                 }
-                u[p.dofs[i]] += p.factor * su;
-                v[p.dofs[i]] += p.factor * sv;
+                // Pole by pole, in pole order, as before.
+                for ((f, su), sv) in g.factor.iter().zip(&g.su).zip(&g.sv) {
+                    u[dof] += f * su;
+                    v[dof] += f * sv;
+                }
             }
         }
         (u, v)
@@ -136,9 +195,17 @@ impl RailStepper {
     /// Completes the step with the end-of-step force `r` (on the rail, at the reference
     /// point).
     pub fn commit(&mut self, r: &[f64; 6]) {
-        for p in &mut self.poles {
-            for j in 0..p.dofs.len() {
-                p.x[j] = p.x_pred[j] + p.w1 * r[p.dofs[j]];
+        for g in &mut self.groups {
+            let w1 = &g.w1;
+            for ((x, xp), &dof) in g.x.iter_mut().zip(&g.x_pred).zip(&g.dofs) {
+                let r = r[dof];
+                let n = x.re.len();
+                let (xr, xi, xpr, xpi) = (&mut x.re[..n], &mut x.im[..n], &xp.re[..n], &xp.im[..n]);
+                let (w1r, w1i) = (&w1.re[..n], &w1.im[..n]);
+                for k in 0..n {
+                    xr[k] = xpr[k] + w1r[k] * r;
+                    xi[k] = xpi[k] + w1i[k] * r;
+                }
             }
         }
         self.r_prev = *r;

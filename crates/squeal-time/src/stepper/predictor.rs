@@ -70,8 +70,10 @@ pub(super) struct ForceHistory {
     inv_scale: [f64; ND],
     /// Accepted end-of-step forces, a ring indexed by step count.
     forces: Box<[[f64; ND]; CAP]>,
-    /// Their increments relative to the force scale, same ring.
-    increments: Box<[[f64; ND]; CAP]>,
+    /// Their increments relative to the force scale, one row per DOF, newest first and
+    /// mirrored (step s at columns [`Self::column`] and that + CAP): the lags of one DOF
+    /// are a contiguous slice, so the mismatch update runs across lags (vectorised).
+    increments: Box<[[f64; 2 * CAP]; ND]>,
     /// Forces pushed so far.
     len: usize,
     /// `S_L` of every whole lag.
@@ -103,7 +105,7 @@ impl ForceHistory {
             nd,
             inv_scale,
             forces: Box::new([[0.0; ND]; CAP]),
-            increments: Box::new([[0.0; ND]; CAP]),
+            increments: Box::new([[0.0; 2 * CAP]; ND]),
             len: 3,
             mismatch: [0.0; MAX_LAG + 2],
             lag: None,
@@ -119,6 +121,11 @@ impl ForceHistory {
     /// The history of a start at rest in the force f (the last three forces all f).
     pub(super) fn start(&mut self, f: [f64; ND]) {
         *self.forces = [f; CAP];
+    }
+
+    /// The first column of step s in the increments' rows: step s − L is at column + L.
+    fn column(s: usize) -> usize {
+        CAP - 1 - s % CAP
     }
 
     /// The force k steps before the last (k = 0: the last).
@@ -230,7 +237,11 @@ impl ForceHistory {
             d[i] = (f[i] - last[i]) * self.inv_scale[i];
         }
         self.forces[self.len % CAP] = f;
-        self.increments[self.len % CAP] = d;
+        let c = Self::column(self.len);
+        for (row, d) in self.increments.iter_mut().zip(d) {
+            row[c] = d;
+            row[c + CAP] = d;
+        }
         self.len += 1;
         self.learn_lag(&d);
     }
@@ -241,11 +252,21 @@ impl ForceHistory {
         if self.len < MAX_LAG + 2 {
             return;
         }
-        let newest = self.len - 1;
-        for lag in MIN_LAG - 1..=MAX_LAG + 1 {
-            let old = &self.increments[(newest - lag) % CAP];
-            let s: f64 = (0..ND).map(|i| (d[i] - old[i]) * (d[i] - old[i])).sum();
-            self.mismatch[lag] = LAG_MEMORY * self.mismatch[lag] + s;
+        // Per lag the sum over the DOFs in DOF order, as one sequential sum per lag would
+        // form it (the same bits), but across lags; the DOFs past nd add zeros.
+        let c = Self::column(self.len - 1);
+        let mut s = [0.0; MAX_LAG + 2];
+        for (row, &di) in self.increments[..self.nd].iter().zip(d) {
+            let old = &row[c..c + MAX_LAG + 2];
+            for (s, o) in s[MIN_LAG - 1..].iter_mut().zip(&old[MIN_LAG - 1..]) {
+                *s += (di - o) * (di - o);
+            }
+        }
+        for (m, s) in self.mismatch[MIN_LAG - 1..]
+            .iter_mut()
+            .zip(&s[MIN_LAG - 1..])
+        {
+            *m = LAG_MEMORY * *m + s;
         }
         if self.len < REFINE_WINDOW + MAX_LAG + 8 || !self.len.is_multiple_of(REFINE_EVERY) {
             return;
@@ -281,9 +302,9 @@ impl ForceHistory {
         let mut later = self.back_at(lag);
         for j in 1..=REFINE_WINDOW {
             let earlier = self.back_at(lag + j as f64);
-            let d = &self.increments[(self.len - j) % CAP];
+            let c = Self::column(self.len - j);
             for i in 0..ND {
-                let r = d[i] - (later[i] - earlier[i]) * self.inv_scale[i];
+                let r = self.increments[i][c] - (later[i] - earlier[i]) * self.inv_scale[i];
                 sum += r * r;
             }
             later = earlier;
@@ -361,6 +382,48 @@ mod tests {
         h.predict();
         let m = h.lagged_matrices().expect("periodic start");
         assert_eq!(m.newton[0][0], 1001.0 - lag.round());
+    }
+
+    #[test]
+    // The across-lag update claims the same bits as the per-lag sums: exact equality.
+    #[allow(clippy::float_cmp)]
+    fn the_lag_mismatch_is_the_weighted_sum_of_the_squared_increment_differences() {
+        // S_L recomputed from the definition, Σ_j λ^j |d_{n−j} − d_{n−j−L}|² over the steps
+        // since the update starts, each step's DOF sum in DOF order, from increments formed
+        // here (two DOFs of different scales, past the ring's wrap-around).
+        let (scale, steps) = ([2.0, 0.5], 700);
+        let f = |n: usize| {
+            [
+                (0.3 * n as f64).sin(),
+                (0.11 * n as f64).cos() + 1e-3 * n as f64,
+            ]
+        };
+        let mut h = ForceHistory::new(2, &scale);
+        let mut start = [0.0; ND];
+        start[..2].copy_from_slice(&f(0));
+        h.start(start);
+        let mut d = vec![[0.0; 2]];
+        for n in 1..=steps {
+            let mut g = [0.0; ND];
+            g[..2].copy_from_slice(&f(n));
+            h.push(g);
+            let (a, b) = (f(n), f(n - 1));
+            d.push([(a[0] - b[0]) / scale[0], (a[1] - b[1]) / scale[1]]);
+        }
+        // Step n is the history's n + 3rd force (after its start's three): the update runs
+        // from the step that fills MAX_LAG + 2 of them, against zero increments before step 1.
+        let first = MAX_LAG + 2 - 3;
+        for lag in MIN_LAG - 1..=MAX_LAG + 1 {
+            let mut want = 0.0;
+            for n in first..=steps {
+                let e = |i: usize| {
+                    let old = if n >= lag { d[n - lag][i] } else { 0.0 };
+                    (d[n][i] - old) * (d[n][i] - old)
+                };
+                want = LAG_MEMORY * want + (e(0) + e(1));
+            }
+            assert_eq!(h.mismatch[lag], want, "lag {lag}");
+        }
     }
 
     #[test]
