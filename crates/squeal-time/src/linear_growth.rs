@@ -59,25 +59,7 @@ pub struct FittedPole {
 /// (fewer when the singular values fall below [`RANK_TOLERANCE`]); empty for fewer than 6
 /// samples or a zero record.
 pub fn matrix_pencil(x: &[f64], dt: f64, max_poles: usize) -> Vec<FittedPole> {
-    let n = x.len();
-    let l = n / 3;
-    if n < 6 || x.iter().all(|v| *v == 0.0) {
-        return Vec::new();
-    }
-    let y = Mat::<f64>::from_fn(n - l, l + 1, |k, j| x[k + j]);
-    let Some((sv, v)) = right_singular(&y) else {
-        return Vec::new();
-    };
-    let smax = sv[0];
-    let m = (0..sv.len())
-        .take_while(|&i| sv[i] > RANK_TOLERANCE * smax)
-        .count()
-        .min(max_poles)
-        .min(l);
-    let v1 = Mat::<f64>::from_fn(l, m, |i, j| v[(i, j)]);
-    let v2 = Mat::<f64>::from_fn(l, m, |i, j| v[(i + 1, j)]);
-    let a = v1.qr().solve_lstsq(&v2);
-    let Ok(z) = a.eigenvalues() else {
+    let Some(z) = pencil_roots(x, max_poles) else {
         return Vec::new();
     };
     let c = amplitudes(x, &z);
@@ -89,6 +71,28 @@ pub fn matrix_pencil(x: &[f64], dt: f64, max_poles: usize) -> Vec<FittedPole> {
             amplitude,
         })
         .collect()
+}
+
+/// The z_i of [`matrix_pencil`]: the eigenvalues of `V₁⁺V₂` over the right singular vectors
+/// of the Hankel matrix of `x` kept by [`RANK_TOLERANCE`] (at most `max_poles`); none for
+/// fewer than 6 samples or a zero record.
+fn pencil_roots(x: &[f64], max_poles: usize) -> Option<Vec<C>> {
+    let n = x.len();
+    let l = n / 3;
+    if n < 6 || x.iter().all(|v| *v == 0.0) {
+        return None;
+    }
+    let y = Mat::<f64>::from_fn(n - l, l + 1, |k, j| x[k + j]);
+    let (sv, v) = right_singular(&y)?;
+    let smax = sv[0];
+    let m = (0..sv.len())
+        .take_while(|&i| sv[i] > RANK_TOLERANCE * smax)
+        .count()
+        .min(max_poles)
+        .min(l);
+    let v1 = Mat::<f64>::from_fn(l, m, |i, j| v[(i, j)]);
+    let v2 = Mat::<f64>::from_fn(l, m, |i, j| v[(i + 1, j)]);
+    v1.qr().solve_lstsq(&v2).eigenvalues().ok()
 }
 
 /// The amplitudes `c_i` of `x_k = Σ c_i z_i^k` by least squares, in real arithmetic: `x` is
@@ -290,17 +294,8 @@ mod tests {
             if x.iter().all(|v| *v == 0.0) {
                 continue;
             }
-            let (n, l) = (x.len(), x.len() / 3);
-            let y = Mat::<f64>::from_fn(n - l, l + 1, |k, j| x[k + j]);
-            let (sv, v) = right_singular(&y).unwrap();
-            let m = sv
-                .iter()
-                .take_while(|s| **s > RANK_TOLERANCE * sv[0])
-                .count();
-            let m = m.min(MAX_POLES).min(l);
-            let v1 = Mat::<f64>::from_fn(l, m, |i, j| v[(i, j)]);
-            let v2 = Mat::<f64>::from_fn(l, m, |i, j| v[(i + 1, j)]);
-            let z = v1.qr().solve_lstsq(&v2).eigenvalues().unwrap();
+            let n = x.len();
+            let z = pencil_roots(&x, MAX_POLES).unwrap();
             let vandermonde = Mat::<C>::from_fn(n, z.len(), |k, i| z[i].powu(k as u32));
             let rhs = Mat::<C>::from_fn(n, 1, |k, _| C::new(x[k], 0.0));
             let reference = vandermonde.qr().solve_lstsq(&rhs);

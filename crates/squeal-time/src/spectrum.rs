@@ -89,7 +89,7 @@ impl Spectrum {
 
 /// The line frequencies of [`Spectrum::of`] for `len` samples every `dt` s, Hz.
 pub(crate) fn line_frequencies(len: usize, dt: f64) -> Vec<f64> {
-    let n = next_power_of_two(len.max(2));
+    let n = padded_len(len);
     (0..=n / 2).map(|k| k as f64 / (n as f64 * dt)).collect()
 }
 
@@ -108,6 +108,12 @@ pub(crate) fn mean_square_lines(x: &[f64]) -> Vec<f64> {
         });
         mean_square
     })
+}
+
+/// The FFT length of [`Spectrum::of`] for `len` samples: zero-padded to a power of two, at
+/// least 2 (the real transform's least).
+fn padded_len(len: usize) -> usize {
+    next_power_of_two(len.max(2))
 }
 
 fn hann(i: usize, len: usize) -> f64 {
@@ -137,7 +143,7 @@ thread_local! {
 
 impl Plan {
     fn new(len: usize) -> Self {
-        let fft_len = next_power_of_two(len.max(2));
+        let fft_len = padded_len(len);
         let window: Vec<f64> = (0..len).map(|i| hann(i, len)).collect();
         let sum_w2 = window.iter().fold(0.0, |s, w| s + w * w);
         Self {
