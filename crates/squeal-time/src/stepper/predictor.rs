@@ -303,7 +303,7 @@ impl ForceHistory {
         for j in 1..=REFINE_WINDOW {
             let earlier = self.back_at(lag + j as f64);
             let c = Self::column(self.len - j);
-            for i in 0..ND {
+            for i in 0..self.nd {
                 let r = self.increments[i][c] - (later[i] - earlier[i]) * self.inv_scale[i];
                 sum += r * r;
             }
